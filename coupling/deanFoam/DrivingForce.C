@@ -2,6 +2,8 @@
 #include "IFstream.H"
 #include "OFstream.H"
 
+#include <limits>
+
 namespace Foam
 {
 namespace deanDem
@@ -54,13 +56,41 @@ DrivingForce::DrivingForce(const volVectorField& U, const dictionary& parent)
     sumWV_(0),
     u1_
     (
-        IOobject("Uresponse", U.time().timeName(), U.mesh()),
+        // Written with the fields: it is state (see write()).
+        IOobject
+        (
+            "Uresponse", U.time().timeName(), U.mesh(),
+            IOobject::NO_READ, IOobject::AUTO_WRITE
+        ),
         U           // same patch types (walls, cyclics) as U
     ),
     a_(0)
 {
     const fvMesh& mesh = mesh_;
     u1_ = dimensionedVector(U.dimensions(), Zero);
+    // Restart: the response of the last step, if it was written. The solve
+    // of u1 depends on the u1 it starts from, the previous step's: a vector
+    // equation is solved component by component, and across a rotational
+    // cyclic (or processorCyclic) patch the other components of the
+    // neighbour value enter the source explicitly, from the field at entry
+    // (fvMatrix::solveSegregated, addBoundarySource). Started from zero
+    // instead, the first restarted step of coupledDuct had G off by 8e-5
+    // and the mean particle velocity 1.8e-5 after the next step.
+    IOobject u1Header
+    (
+        "Uresponse", U.time().timeName(), U.mesh(),
+        IOobject::MUST_READ, IOobject::NO_WRITE, false
+    );
+    if (u1Header.typeHeaderOk<volVectorField>(true))
+    {
+        u1_ == volVectorField(u1Header, U.mesh());
+        // decomposePar gives a face that was cyclic the value of the cell on
+        // its own side (v1912 processorVolPatchFieldDecomposer): the
+        // neighbour's instead, as the solver keeps it.
+        u1_.correctBoundaryConditions();
+        Info<< "drivingForce: response field Uresponse read from "
+            << U.time().timeName() << endl;
+    }
     const dictionary& d = parent.subDict("drivingForce");
 
     const word type = d.get<word>("type");
@@ -191,6 +221,9 @@ scalar DrivingForce::bulkVelocity(const volVectorField& U) const
 volVectorField& DrivingForce::response()
 {
     // Zero history: op u1 = w e is the response to a source change alone.
+    // The old time made first: fvm::ddt would otherwise make it a copy of u1,
+    // zero only at a start from zero (a restart reads u1).
+    u1_.oldTime();
     volVectorField* f = &u1_;
     for (label i = 0; i < u1_.nOldTimes(); ++i)
     {
@@ -261,6 +294,9 @@ void DrivingForce::write() const
     const fileName dir(mesh_.time().timePath()/"uniform");
     mkDir(dir);
     OFstream os(dir/"drivingForce");
+    // All the digits whatever writePrecision is: a restart continues the run
+    // only if it reads back the G the run held.
+    os.precision(std::numeric_limits<scalar>::max_digits10);
     os  << "// written by deanFoam: driving gradient at R0 [m/s^2]" << nl
         << "gradient " << G_ + dG_ << ";" << nl;
 }

@@ -82,7 +82,8 @@ public:
     scalar targetVelocity() const { return Ubar_; }
     Kind kind() const { return kind_; }
 
-    //- Writes G into <time>/uniform/drivingForce, read back on restart.
+    //- Writes G into <time>/uniform/drivingForce (all digits), read back on
+    //  restart; the response u1 (field Uresponse) is written with the fields.
     void write() const;
 
     //- One line for the start-up echo.

@@ -1,4 +1,5 @@
 #include "DrivingForce.H"
+#include "evaluateCoupled.H"
 #include "IFstream.H"
 #include "OFstream.H"
 
@@ -84,10 +85,7 @@ DrivingForce::DrivingForce(const volVectorField& U, const dictionary& parent)
     if (u1Header.typeHeaderOk<volVectorField>(true))
     {
         u1_ == volVectorField(u1Header, U.mesh());
-        // decomposePar gives a face that was cyclic the value of the cell on
-        // its own side (v1912 processorVolPatchFieldDecomposer): the
-        // neighbour's instead, as the solver keeps it.
-        u1_.correctBoundaryConditions();
+        evaluateCoupled(u1_);   // as decomposePar left them: evaluateCoupled.H
         Info<< "drivingForce: response field Uresponse read from "
             << U.time().timeName() << endl;
     }

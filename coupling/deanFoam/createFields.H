@@ -14,6 +14,14 @@ volVectorField U
     mesh
 );
 
+// The coupled patches as the solver keeps them (evaluateCoupled.H): after
+// decomposePar the first step's grad p (and grad U for the lift) at the
+// particles and the face interpolates of U used wrong neighbour values on the
+// seam, and a restart differed by 5.7e-5 of the mean particle velocity at its
+// first step.
+Foam::deanDem::evaluateCoupled(U);
+Foam::deanDem::evaluateCoupled(p);
+
 #include "createPhi.H"
 
 label pRefCell = 0;

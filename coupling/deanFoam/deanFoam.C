@@ -34,6 +34,7 @@
 #include "OFstream.H"
 #include "DrivingForce.H"
 #include "ParticleCoupling.H"
+#include "evaluateCoupled.H"
 
 #include <chrono>
 

@@ -130,8 +130,8 @@ if(TARGET deanFoam)
            COMMAND /usr/bin/python3 ${_coupled} pair ${_flow_work}/coupledPair)
   set_tests_properties(coupling.pairAcrossProcessors PROPERTIES LABELS mpi PROCESSORS 2
                        ENVIRONMENT "${_flow_env}" PASS_REGULAR_EXPRESSION "pair: PASS")
-  # coupled checkpoints restart on another processor count (np 2 -> 1, 1 -> 2; coupledDuct.py
-  # says what is asserted and what is only printed)
+  # coupled checkpoints restart (np 1 -> 1, 2 -> 1, 1 -> 2): 5 steps after the restart = the
+  # uninterrupted serial run within 1e-10 (coupledDuct.py says why)
   add_test(NAME coupling.restart
            COMMAND /usr/bin/python3 ${_coupled} restart ${_flow_work}/coupledRestart)
   set_tests_properties(coupling.restart PROPERTIES LABELS mpi PROCESSORS 2

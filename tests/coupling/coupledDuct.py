@@ -20,18 +20,15 @@ curved-duct sector, four-way coupled; docs/coupling.md). Checks, each ending in 
                 velocities after 5 steps (VTK) np 2 against serial within 1e-10 of their
                 speed, and the contact held them apart (without it they end 0.74 um
                 overlapping; measured with mode twoWay).
-  restart       coupled checkpoints: np 2 to t1 = 5 steps, reconstructPar, np 1 to t2 = 10
-                steps, and np 1 to t1, decomposePar, np 2 to t2: the checkpoint written in
-                t1/ and read, the particle count kept (deanFoam also checks the id sums),
-                5 steps after it. Against the uninterrupted serial run, np 2 -> 1: the mean
-                particle velocity of the first step after the restart within 1e-10 of its
-                magnitude (fluid written binary, 17 digits: the restart state is exact; the
-                runs differ by sum order). Not asserted, printed (docs/coupling.md): the
-                later steps (the fluid's own restart drifts, 1.8e-5 after 5 steps, also
-                np 1 -> 1) and np 1 -> 2 (the fields through decomposePar differ: 5.7e-5
-                at the first step, the same for np 2 -> 2 through reconstructPar and
-                decomposePar, while np 2 -> 2 from the run's own processor directories
-                matches to 5e-16). RESTART_PAIRS=1:1,2:2 (environment) runs other pairs.
+  restart       coupled checkpoints: np 1 to t1 = 5 steps and np 1 on to t2 = 10 steps; np 2 to
+                t1, reconstructPar, np 1 to t2; np 1 to t1, decomposePar, np 2 to t2: the
+                checkpoint written in t1/ and read, the particle count kept (deanFoam also
+                checks the id sums), 5 steps after it. Against the uninterrupted serial run:
+                the mean particle velocity after each of the 5 steps within 1e-10 of its
+                magnitude (fluid written binary, 17 digits; the restarted run holds what the
+                uninterrupted one held, the driving gradient and its response field Uresponse
+                too, so they differ by summation order only). RESTART_PAIRS=1:1,2:2
+                (environment) runs other pairs (2:2 from the run's own processor directories).
   badDecomposition  a fluid decomposition that is not angular slabs (hierarchical,
                 split across the width) stops deanFoam naming system/decomposeParDict.
   badInput      an unknown coupling mode fails naming the key and the valid modes;
@@ -321,8 +318,8 @@ def set_control(work, **entries):
 
 
 def restart(work):
-    # Written every 5 steps, binary, 17 digits (the driving gradient's ascii too): a restart
-    # reads back exactly what the uninterrupted run held.
+    # Written every 5 steps, binary, 17 digits: a restart reads back exactly what the
+    # uninterrupted run held (ascii at writePrecision 12 differed by 1e-15..4e-14 here).
     exact = dict(writeInterval="5", writeFormat="binary", writePrecision="17")
     prepare(work + "/whole", 10)
     set_control(work + "/whole", **exact)
@@ -330,7 +327,7 @@ def restart(work):
     ok = len(whole) == 10
     scale = max(max(abs(x) for x in r["v"]) for r in whole)
     results = []
-    pairs = [tuple(int(x) for x in p.split(":")) for p in os.environ.get("RESTART_PAIRS", "2:1,1:2").split(",")]
+    pairs = [tuple(int(x) for x in p.split(":")) for p in os.environ.get("RESTART_PAIRS", "1:1,2:1,1:2").split(",")]
     for first, second in pairs:
         w = f"{work}/np{first}to{second}"
         prepare(w, 5)
@@ -354,13 +351,14 @@ def restart(work):
         restarted = "particles restarted from" in open(os.path.join(w, "log.deanFoam")).read()
         diffs = [max(abs(a - b) for a, b in zip(rw["v"], ra["v"])) for rw, ra in zip(whole[5:], after)]
         counts = all(sum(r["owned"]) == sum(whole[0]["owned"]) for r in after) and len(after) == 5
-        # np 2 -> 1 (reconstructPar only): the first step continues the run to round-off.
-        # np 1 -> 2 goes through decomposePar, whose fields already differ (docs/coupling.md,
-        # "Not done here": 5.7e-5 of the mean velocity at the first step, also for 2 -> 2
-        # through reconstructPar + decomposePar): bounded by 2e-4, so a particle restored in
-        # the wrong slab or frame (a change of order 1) still fails.
-        bound = 1e-10 if first > second else 2e-4
-        good = ckpt and restarted and counts and all(x <= bound * scale for x in diffs[:1])
+        # Every step after the restart within 1e-10 of the velocity scale: the runs differ by
+        # summation order only (another processor count; the parallel check's tolerance), and
+        # round-off stays below 1e-13 over 5 steps (measured <= 5e-14; serial 1 -> 1 0). A
+        # state the restart does not restore fails by orders of magnitude: the response
+        # field started from zero gave 1.8e-5 from the second step, the processor patches
+        # as decomposePar leaves them 5.7e-5 at the first.
+        bound = 1e-10
+        good = ckpt and restarted and counts and all(x <= bound * scale for x in diffs)
         print(f"restart np {first} -> np {second} at t = 5e-4 s: checkpoint written {ckpt}, read {restarted},"
               f" {len(after)} steps after it, particles kept {counts}; |mean v_p - uninterrupted| after the"
               f" restart, relative to {scale:.4e} m/s: " + ", ".join(f"{d / scale:.2e}" for d in diffs))

@@ -9,6 +9,8 @@
 #include "interpolation.H"
 #include "interpolationCellPoint.H"
 #include "cellPointWeight.H"
+#include "volPointInterpolation.H"
+#include "pointFields.H"
 #include "zeroGradientFvPatchFields.H"
 #include "cyclicPolyPatch.H"
 #include "processorCyclicPolyPatch.H"
@@ -380,6 +382,7 @@ ParticleCoupling::ParticleCoupling
         << ", ddtAlpha " << (ddtAlpha_ ? "on" : "off")
         << ", drag coupling " << (semiImplicit_ ? "semi-implicit" : "explicit")
         << ", interpolation " << interpolation_
+        << (alphaAtCell_ ? " (alpha at the particle's cell)" : "")
         << (frozen_ ? ", particles frozen" : "")
         << (sampleKernel_ ? ", fluid velocity kernel-averaged" : "")
         << (opt_.pressureGradient ? "" : ", no pressure-gradient force on the particles (drag / alpha)") << nl
@@ -482,7 +485,7 @@ void ParticleCoupling::read(const dictionary& coupling, const fileName&)
     ({
         "fluidDensity", "drag", "saffmanMei", "volumeAveragedModel",
         "ddtAlpha", "semiImplicit", "interpolation", "kernel", "diffusionCoeffs",
-        "particlesFrozen", "sampleKernel", "pressureGradientForce",
+        "particlesFrozen", "sampleKernel", "pressureGradientForce", "alphaSampling",
         "suspensionViscosity", "kriegerDoughertyCoeffs", "stresslet"
     });
     for (const word& k : d.toc())
@@ -543,6 +546,12 @@ void ParticleCoupling::read(const dictionary& coupling, const fileName&)
             << " result differs from the serial one, docs/coupling.md): use cell"
             << exit(FatalIOError);
     }
+    // Optional: the fluid fraction the drag law sees. interpolated (absent) takes alpha with
+    // the interpolation scheme above; cell takes the particle's cell value, as OpenFOAM's
+    // ErgunWenYuDrag does (alphac_[p.cell()]; bench/coupled/goldschmidt, the DPMFoam peer).
+    alphaAtCell_ =
+        d.found("alphaSampling")
+     && choice(d, "alphaSampling", wordList({"interpolated", "cell"})) == "cell";
     frozen_ = d.found("particlesFrozen") && onOff(d, "particlesFrozen");
     sampleKernel_ = d.found("sampleKernel") && onOff(d, "sampleKernel");
 
@@ -916,6 +925,7 @@ void ParticleCoupling::keepInSlabs()
                 }
             }
         }
+        cellsCurrent_ = false;
         packCarried();
         std::string message;
         try
@@ -1040,6 +1050,11 @@ void ParticleCoupling::locate()
     // digits of the coordinate, so a particle that close to the face may be in
     // neither side's cells by pointInCell; it takes the nearest cell here.
     const scalar faceTol = 1e-9*mag(mesh_.bounds().span());
+    if (!tets_)
+    {
+        tets_.reset(new CellTets(mesh_));
+    }
+    CellTets& tets = *tets_;
     for (label i = 0; i < n; ++i)
     {
         const std::size_t id = std::size_t(P.id[i]);
@@ -1050,9 +1065,10 @@ void ParticleCoupling::locate()
         dem::Mat3 R;
         const point x = wrapped(i, R);
         label c = -1;
-        // Previous cell, then its neighbours, then the octree search.
+        // Previous cell, then its neighbours, then the octree search
+        // (tets.inside is mesh_.pointInCell's CELL_TETS test, CellTets.H).
         const label h = hint_[id];
-        if (h >= 0 && mesh_.pointInCell(x, h))
+        if (h >= 0 && tets.inside(x, h))
         {
             c = h;
         }
@@ -1060,7 +1076,7 @@ void ParticleCoupling::locate()
         {
             for (const label nb : mesh_.cellCells()[h])
             {
-                if (mesh_.pointInCell(x, nb))
+                if (tets.inside(x, nb))
                 {
                     c = nb;
                     break;
@@ -1098,6 +1114,7 @@ void ParticleCoupling::locate()
         hint_[id] = c;
         cell_[i] = c;
     }
+    cellsCurrent_ = true;
     tLocate_ += secondsSince(t0);
 }
 
@@ -1134,19 +1151,41 @@ void ParticleCoupling::sampleFluid(const vectorField& meanPressureForce)
     {
         smooth(Us);
     }
-    autoPtr<interpolation<vector>> iU(interpolation<vector>::New(interpolation_, Us));
-    autoPtr<interpolation<tensor>> iG(interpolation<tensor>::New(interpolation_, gradU));
-    autoPtr<interpolation<vector>> iP(interpolation<vector>::New(interpolation_, gradp));
-    autoPtr<interpolation<scalar>> iA(interpolation<scalar>::New(interpolation_, alpha_));
-    // cellPoint: one cellPointWeight (the particle's tet and barycentric weights) per particle
-    // for all fields; interpolate(x, c) would search the tet again for every field. Same
-    // weights, same values. grad p only when the pressure-gradient force is on.
+    // grad p only when the pressure-gradient force is on; alpha not when it is taken at the
+    // particle's cell (alphaSampling cell).
     const bool needGradP = opt_.pressureGradient;
-    const auto* cU = dynamic_cast<const interpolationCellPoint<vector>*>(&iU());
-    const auto* cG = dynamic_cast<const interpolationCellPoint<tensor>*>(&iG());
-    const auto* cP = dynamic_cast<const interpolationCellPoint<vector>*>(&iP());
-    const auto* cA = dynamic_cast<const interpolationCellPoint<scalar>*>(&iA());
-    const bool oneWeight = cU && cG && cP && cA;
+    const bool needAlpha = !alphaAtCell_;
+    // cellPoint: the particle's tet and barycentric weights once for all fields
+    // (CellTets.H: cellPointWeight's tet and weights from the cached tets), the
+    // fields' point values by volPointInterpolation as interpolationCellPoint
+    // takes them; interpolationCellPoint::interpolate(cpw)'s sum. Other schemes:
+    // OpenFOAM's interpolation classes.
+    const bool cellPoint = interpolation_ == "cellPoint";
+    autoPtr<interpolation<vector>> iU, iP;
+    autoPtr<interpolation<tensor>> iG;
+    autoPtr<interpolation<scalar>> iA;
+    tmp<pointVectorField> pU, pP;
+    tmp<pointTensorField> pG;
+    tmp<pointScalarField> pA;
+    if (cellPoint)
+    {
+        if (!tets_)
+        {
+            tets_.reset(new CellTets(mesh_));
+        }
+        const volPointInterpolation& vpi = volPointInterpolation::New(mesh_);
+        pU = vpi.interpolate(Us);
+        if (needGradU) pG = vpi.interpolate(gradU);
+        if (needGradP) pP = vpi.interpolate(gradp);
+        if (needAlpha) pA = vpi.interpolate(alpha_);
+    }
+    else
+    {
+        iU = interpolation<vector>::New(interpolation_, Us);
+        if (needGradU) iG = interpolation<tensor>::New(interpolation_, gradU);
+        if (needGradP) iP = interpolation<vector>::New(interpolation_, gradp);
+        if (needAlpha) iA = interpolation<scalar>::New(interpolation_, alpha_);
+    }
 
     // Every local particle is in this processor's cells (locate): sampled
     // here, nothing to exchange.
@@ -1158,21 +1197,21 @@ void ParticleCoupling::sampleFluid(const vectorField& meanPressureForce)
         const label c = cell_[i];
         vector u, gp(Zero);
         tensor g(Zero);
-        scalar a;
-        if (oneWeight)
+        scalar a = alpha_[c];
+        if (cellPoint)
         {
-            const cellPointWeight cpw(mesh_, x, c);
-            u = cU->interpolate(cpw);
-            if (needGradU) g = cG->interpolate(cpw);
-            if (needGradP) gp = cP->interpolate(cpw);
-            a = cA->interpolate(cpw);
+            const CellPointSample cs = tets_->weights(x, c);
+            u = CellTets::interpolate(cs, Us.primitiveField(), pU().primitiveField());
+            if (needGradU) g = CellTets::interpolate(cs, gradU.primitiveField(), pG().primitiveField());
+            if (needGradP) gp = CellTets::interpolate(cs, gradp.primitiveField(), pP().primitiveField());
+            if (needAlpha) a = CellTets::interpolate(cs, alpha_.primitiveField(), pA().primitiveField());
         }
         else
         {
             u = iU->interpolate(x, c);
             if (needGradU) g = iG->interpolate(x, c);
             if (needGradP) gp = iP->interpolate(x, c);
-            a = iA->interpolate(x, c);
+            if (needAlpha) a = iA->interpolate(x, c);
         }
         // Sampled in the wrapped frame: rotate back into the particle's.
         const dem::Vec3 ud = R.transpose()*dem::Vec3(u.x(), u.y(), u.z());
@@ -1213,7 +1252,10 @@ void ParticleCoupling::evolve(const vectorField& meanPressureForce)
     }
     ++nSteps_;
     keepInSlabs();
-    locate();
+    if (!cellsCurrent_)
+    {
+        locate();
+    }
     sampleFluid(meanPressureForce);
 
     const auto t0 = std::chrono::steady_clock::now();
@@ -1231,7 +1273,12 @@ void ParticleCoupling::evolve(const vectorField& meanPressureForce)
             // go with them.
             const bool carry = sim_.distributed();
             const std::uint64_t rebuilds = carry ? decomposition_->stats().rebuilds : 0;
-            packCarried();
+            // Read back only after a migration (unpackCarried) or a seam's remap
+            // (followRemaps, rotational domains): a serial straight run needs no copy.
+            if (carry || sim_.domain.rotational)
+            {
+                packCarried();
+            }
             {
                 std::string message;
                 try { sim_.advance(); }
@@ -1269,6 +1316,10 @@ void ParticleCoupling::evolve(const vectorField& meanPressureForce)
         }
     }
     tDem_ += secondsSince(t0);
+    if (move)
+    {
+        cellsCurrent_ = false;
+    }
 
     // A frozen bed's volume fraction and drag coefficients do not change:
     // deposited and smoothed once (the kernel is most of the exchange cost).
@@ -1276,7 +1327,10 @@ void ParticleCoupling::evolve(const vectorField& meanPressureForce)
     if (!fixedBed)
     {
         keepInSlabs();
-        locate();
+        if (!cellsCurrent_)
+        {
+            locate();
+        }
         depositVolume();
     }
     checkIds();

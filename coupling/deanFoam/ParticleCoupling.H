@@ -90,6 +90,7 @@
 #include "dem/io/VtkWriter.hpp"
 #include "dem/parallel/Parallel.hpp"
 #include "demCase/DemCase.H"
+#include "CellTets.H"
 
 #include <cstdint>
 #include <memory>
@@ -178,6 +179,7 @@ private:
     scalar intrinsicViscosity_ = 0;  // Krieger-Dougherty [eta]
     bool stresslet_ = false;
     word interpolation_;
+    bool alphaAtCell_ = false;    // alphaSampling cell: the drag's alpha is the particle's cell value
     scalar bandwidth_ = 0;
     label subSteps_ = 1;
     dem::fluid::CoupledStepOptions opt_;
@@ -190,6 +192,11 @@ private:
     scalar dtau_ = 0;             // their length, m^2
     std::vector<label> hint_;     // last cell by particle id (locate's first guess)
     std::vector<label> cell_;     // cell of each local particle in this processor's mesh
+    // cell_ holds the particles as they are now: set by locate(), cleared when they move or
+    // migrate; the step's first locate() is skipped while it holds (the last step's
+    // deposit located the same positions).
+    bool cellsCurrent_ = false;
+    std::unique_ptr<CellTets> tets_;  // the mesh's tets, cached (locate, cellPoint sampling)
     label nNearest_ = 0;          // located by the nearest-cell fallback (round-off at a face)
     // Parallel runs: the DEM's slab decomposition (this processor's particles).
     std::unique_ptr<dem::ParallelSession> session_;

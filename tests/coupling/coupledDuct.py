@@ -205,6 +205,9 @@ def bad_input(work):
         # pressureGradientForce off (DPMFoam's form) needs model B; coupledDuct is model A
         (lambda s: s.replace(k, "    pressureGradientForce off;\n" + k, 1),
          ["pressureGradientForce off is not allowed with volumeAveragedModel A", "demProperties"]),
+        # the drag's alpha: the interpolation scheme's (absent) or the particle's cell value
+        (lambda s: s.replace(k, "    alphaSampling cellPoint;\n" + k, 1),
+         ["alphaSampling 'cellPoint' is not allowed (one of: interpolated, cell)", "demProperties"]),
         # the suspension viscosity closure: an unknown name lists the allowed ones; kriegerDougherty
         # without its constants fails naming the missing key (no default for a physical constant)
         (lambda s: s.replace(k, "    suspensionViscosity einstein;\n" + k, 1),

@@ -13,15 +13,20 @@ VEC = r"\(\s*(%s)\s+(%s)\s+(%s)\s*\)" % (FLOAT, FLOAT, FLOAT)
 # The accuracy criterion (d). The observable is the mean particle velocity vector (DPMFoam: the
 # cloud's linear momentum over its mass; deanFoam: its 'mean v_p'), at every fluid step; the
 # scale is g t_end, the velocity the beads would reach in free fall (the bed starts at rest, so
-# every velocity of the run is a fraction of it). The two codes differ by design in the particle
-# integrator (DPMFoam: Euler over its move-collide sub-cycles; DeanDEM: the exponential drag
-# step), the tangential dashpot and the tie-break of the beads that sit exactly on a cell face
-# (the x = 0 column of the lattice is on the face between the two x cells, and the cells' fluid
-# fraction straddles the Ergun/Wen-Yu switch at 0.8), so they cannot agree to round-off. The
-# tolerance is what the peer moves by under a discretisation choice of its own: DPMFoam with U.air
-# sampled by `cell` instead of the tutorial's `cellPoint` differs from itself by 5.7 % of g t_end
-# at 200 steps (measured 2026-12-14 with this script's parser). We call the runs equal when
-# they differ by less than 5 %.
+# every velocity of the run is a fraction of it). Within the 4 ms no bead touches another or a
+# wall (0.5 mm gaps, < 0.1 mm of motion), so the observable is the drag of air flowing through a
+# fixed heterogeneous bed (cells with 2 to 12 beads, alpha 0.48 to 0.91, across the Ergun/Wen-Yu
+# switch at 0.8): a smooth, deterministic function of each code's fluid discretisation, not of
+# contact chaos. The two codes discretise the same equations differently (DPMFoam reconstructs
+# the cell velocity from face fluxes with the cloud force on the faces, deanFoam keeps it at the
+# cells; integrators; docs/coupling.md), so they cannot agree to round-off, and the observable
+# is sensitive to such choices: DPMFoam itself moves by 7.5 % of g t when its U.air sampling goes
+# from the tutorial's cellPoint to cell (2026-12-14), by 5.4 % when its lattice moves by 1 um.
+#
+# Equal accuracy: deanFoam differs from DPMFoam by no more than DPMFoam differs from itself under
+# that one harmless change of its own, U.air sampled by `cell` instead of `cellPoint`, measured in
+# the same invocation (the third log, --peer-variant). The earlier fixed 5 % tolerance (which was
+# DPMFoam's cell-vs-cellPoint change in the unshifted scene, 5.7 %) is still printed and reported.
 TOLERANCE = 0.05
 
 
@@ -105,6 +110,7 @@ def main():
     ap.add_argument("dpmLog")
     ap.add_argument("deanLog")
     ap.add_argument("--load", default="?", help="load average during the run (printed)")
+    ap.add_argument("--peer-variant", help="DPMFoam's log with U.air sampled by cell (the tolerance)")
     a = ap.parse_args()
     ds, nParcels = parse_dpm(a.dpmLog)
     ns, nP, nSub, split = parse_dean(a.deanLog)
@@ -148,10 +154,22 @@ def main():
           " (%.1f %% of g apart); difference at mid-run %.3g m/s (%.0f %% of the final one)"
           % (ds[h][0], ds[-1][0], aD, aN, 100 * abs(aD - aN) / 9.81, abs(ds[h][4][2] - ns[h][3][2]),
              100 * abs(ds[h][4][2] - ns[h][3][2]) / max(abs(vD[2] - vN[2]), 1e-30)))
-    ok = diffMax <= TOLERANCE * g_t
-    print("    equal accuracy: %s" % ("PASS" if ok else "FAIL"))
-    print("  README row: | Goldschmidt (DPMFoam tutorial), %d steps | %d | %.3f s (%.3f M/s) | %.4f s (%.3f M/s) | %.1fx | %.2f %% |"
-          % (n, nP, sD, rateD / 1e6, sN, rateN / 1e6, sD / sN, 100 * diffMax / g_t))
+    ok5 = diffMax <= TOLERANCE * g_t
+    print("    against the fixed 5 %% tolerance (reported): %s" % ("PASS" if ok5 else "FAIL"))
+    spread = None
+    if a.peer_variant:
+        vs, nV = parse_dpm(a.peer_variant)
+        if nV != nParcels or len(vs) < n or abs(vs[n - 1][0] - ds[n - 1][0]) > 1e-12:
+            fail("%s: not the same scene or fewer steps than %s" % (a.peer_variant, a.dpmLog))
+        spread = max(max(abs(d[4][k] - v[4][k]) for k in range(3)) for d, v in zip(ds, vs[:n]))
+        print("    DPMFoam against itself (U.air cell instead of cellPoint): max component difference"
+              " %.3g m/s, %.2f %% of g t" % (spread, 100 * spread / g_t))
+    ok = spread is not None and diffMax <= spread
+    print("    equal accuracy (deanFoam - DPMFoam within DPMFoam's own cell/cellPoint spread): %s"
+          % ("PASS" if ok else ("FAIL" if spread is not None else "not checked (no --peer-variant)")))
+    print("  README row: | Goldschmidt (DPMFoam tutorial), %d steps | %d | %.3f s (%.3f M/s) | %.4f s (%.3f M/s) | %.1fx | %.2f %% (peer's own spread %s) |"
+          % (n, nP, sD, rateD / 1e6, sN, rateN / 1e6, sD / sN, 100 * diffMax / g_t,
+             "%.2f %%" % (100 * spread / g_t) if spread is not None else "not measured"))
     return 0 if ok else 2
 
 

@@ -10,7 +10,9 @@
 # Prints s per fluid step and particle-substeps/s of both (process CPU time, OpenFOAM's
 # ExecutionTime, first step excluded: start-up, injection, first octree), deanFoam's split
 # (fluid / DEM / locate / exchange), the ratio, and the accuracy check: the mean particle
-# velocity of both runs after the same simulated time (bench/coupled/goldschmidt_compare.py).
+# velocity of both runs over the same simulated time, against DPMFoam's own change when its
+# U.air sampling goes from cellPoint to cell (a third run, DPMFoam again; bench/coupled/
+# goldschmidt_compare.py says why).
 # Work directory: $GOLDSCHMIDT_WORK (default /tmp/deandem-goldschmidt), wiped first.
 # A benchmark, not a test: timings on a loaded machine are not figures.
 set -eo pipefail
@@ -40,12 +42,40 @@ setEnd()    # setEnd controlDict: endTime for nSteps, no field output but at the
            -e "s/^writeInterval .*/writeInterval   $nSteps;/" "$1"
 }
 
-# (a) DPMFoam, the tutorial as shipped but for endTime and the write interval.
+# (a) DPMFoam, the tutorial as shipped but for endTime, the write interval and the positions
+# shifted by 1 um in x, as our lattice (bench/coupled/goldschmidt/constant/demProperties): the
+# tutorial's x = 0 column lies exactly on the face between the two x cells, where round-off in
+# each code's point location decides the cell (DPMFoam's own result moves by 5.4 % of g t
+# between the shipped and the shifted positions; docs/coupling.md).
 cp -r "$tutorial" "$work/dpm"
 (
     cd "$work/dpm"
     gunzip -f constant/kinematicCloudPositions.gz
+    /usr/bin/python3 - constant/kinematicCloudPositions <<'PY'
+import re, sys
+f = sys.argv[1]
+s = open(f).read()
+s, n = re.subn(r"^\(([-+0-9.eE]+) ([-+0-9.eE]+ [-+0-9.eE]+)\)$",
+               lambda m: "(%.10g %s)" % (float(m.group(1)) + 1e-6, m.group(2)), s, flags=re.M)
+if n != 24750:
+    sys.exit("run_goldschmidt.sh: %s: shifted %d positions, expected 24750" % (f, n))
+open(f, "w").write(s)
+PY
     setEnd system/controlDict
+    runStep blockMesh blockMesh
+    runStep DPMFoam DPMFoam
+)
+
+# (a') The same DPMFoam run with U.air sampled by `cell` instead of the tutorial's `cellPoint`:
+# DPMFoam's own spread under a harmless change of its own, the accuracy tolerance
+# (goldschmidt_compare.py). Its timing is not used.
+cp -r "$work/dpm" "$work/dpmCell"
+(
+    cd "$work/dpmCell"
+    rm -rf log.* [1-9]* 0.[0-9]*
+    sed -i 's/^\( *U\.air  *\)cellPoint;/\1cell;/' constant/kinematicCloudProperties
+    grep -q "^ *U\.air  *cell;" constant/kinematicCloudProperties \
+        || { echo "run_goldschmidt.sh: could not set U.air cell in $work/dpmCell" >&2; exit 1; }
     runStep blockMesh blockMesh
     runStep DPMFoam DPMFoam
 )
@@ -62,4 +92,4 @@ cp -r "$here/goldschmidt" "$work/dean"
 
 # (c), (d): timings, split, ratio and the accuracy check.
 /usr/bin/python3 "$here/goldschmidt_compare.py" "$work/dpm/log.DPMFoam" "$work/dean/log.deanFoam" \
-    --load "$(cut -d' ' -f1-3 /proc/loadavg)"
+    --peer-variant "$work/dpmCell/log.DPMFoam" --load "$(cut -d' ' -f1-3 /proc/loadavg)"

@@ -1139,8 +1139,22 @@ void ParticleCoupling::sampleFluid(const vectorField& meanPressureForce)
     // The whole kinematic pressure gradient: the periodic part the solver
     // keeps in p and the mean part the driving force stands in for (without
     // it a fixed bed in model B would not carry the bed's pressure drop).
-    volVectorField gradp(fvc::grad(p_));
-    gradp.primitiveFieldRef() -= meanPressureForce;
+    // Only with the pressure-gradient force (it is the only user; a tenth of the coupling's
+    // cost on the Goldschmidt scene when computed for nothing).
+    const bool needGradP = opt_.pressureGradient;
+    volVectorField gradp
+    (
+        needGradP ? fvc::grad(p_)
+      : tmp<volVectorField>::New
+        (
+            IOobject("gradpUnused", mesh_.time().timeName(), mesh_), mesh_,
+            dimensionedVector(dimVelocity/dimTime, Zero)
+        )
+    );
+    if (needGradP)
+    {
+        gradp.primitiveFieldRef() -= meanPressureForce;
+    }
     // sampleKernel: the velocity the particles see is U averaged with the
     // deposition kernel, so a particle larger than the cells does not sample
     // the fluid its own drag slowed in its cell (docs/coupling.md, "How wide").
@@ -1151,9 +1165,7 @@ void ParticleCoupling::sampleFluid(const vectorField& meanPressureForce)
     {
         smooth(Us);
     }
-    // grad p only when the pressure-gradient force is on; alpha not when it is taken at the
-    // particle's cell (alphaSampling cell).
-    const bool needGradP = opt_.pressureGradient;
+    // alpha not when it is taken at the particle's cell (alphaSampling cell).
     const bool needAlpha = !alphaAtCell_;
     // cellPoint: the particle's tet and barycentric weights once for all fields
     // (CellTets.H: cellPointWeight's tet and weights from the cached tets), the

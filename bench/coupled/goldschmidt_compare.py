@@ -23,10 +23,11 @@ VEC = r"\(\s*(%s)\s+(%s)\s+(%s)\s*\)" % (FLOAT, FLOAT, FLOAT)
 # is sensitive to such choices: DPMFoam itself moves by 7.5 % of g t when its U.air sampling goes
 # from the tutorial's cellPoint to cell (2026-12-14), by 5.4 % when its lattice moves by 1 um.
 #
-# Equal accuracy: deanFoam differs from DPMFoam by no more than DPMFoam differs from itself under
-# that one harmless change of its own, U.air sampled by `cell` instead of `cellPoint`, measured in
-# the same invocation (the third log, --peer-variant). The earlier fixed 5 % tolerance (which was
-# DPMFoam's cell-vs-cellPoint change in the unshifted scene, 5.7 %) is still printed and reported.
+# Equal accuracy, the acceptance: the two mean velocities differ by at most 5 % of g t at every
+# fluid step. The tolerance was fixed before these runs (it was DPMFoam's own cell-vs-cellPoint
+# change in the unshifted scene, 5.7 %, rounded down) and is kept: a tolerance chosen after
+# seeing the result would measure nothing. DPMFoam's own change under `cell` sampling in the
+# same invocation (the third log, --peer-variant) is printed as context only.
 TOLERANCE = 0.05
 
 
@@ -154,21 +155,18 @@ def main():
           " (%.1f %% of g apart); difference at mid-run %.3g m/s (%.0f %% of the final one)"
           % (ds[h][0], ds[-1][0], aD, aN, 100 * abs(aD - aN) / 9.81, abs(ds[h][4][2] - ns[h][3][2]),
              100 * abs(ds[h][4][2] - ns[h][3][2]) / max(abs(vD[2] - vN[2]), 1e-30)))
-    ok5 = diffMax <= TOLERANCE * g_t
-    print("    against the fixed 5 %% tolerance (reported): %s" % ("PASS" if ok5 else "FAIL"))
+    ok = diffMax <= TOLERANCE * g_t
+    print("    equal accuracy (every step within %g %% of g t): %s" % (100 * TOLERANCE, "PASS" if ok else "FAIL"))
     spread = None
     if a.peer_variant:
         vs, nV = parse_dpm(a.peer_variant)
         if nV != nParcels or len(vs) < n or abs(vs[n - 1][0] - ds[n - 1][0]) > 1e-12:
             fail("%s: not the same scene or fewer steps than %s" % (a.peer_variant, a.dpmLog))
         spread = max(max(abs(d[4][k] - v[4][k]) for k in range(3)) for d, v in zip(ds, vs[:n]))
-        print("    DPMFoam against itself (U.air cell instead of cellPoint): max component difference"
+        print("    context: DPMFoam against itself (U.air cell instead of cellPoint): max component difference"
               " %.3g m/s, %.2f %% of g t" % (spread, 100 * spread / g_t))
-    ok = spread is not None and diffMax <= spread
-    print("    equal accuracy (deanFoam - DPMFoam within DPMFoam's own cell/cellPoint spread): %s"
-          % ("PASS" if ok else ("FAIL" if spread is not None else "not checked (no --peer-variant)")))
-    print("  README row: | Goldschmidt (DPMFoam tutorial), %d steps | %d | %.3f s (%.3f M/s) | %.4f s (%.3f M/s) | %.1fx | %.2f %% (peer's own spread %s) |"
-          % (n, nP, sD, rateD / 1e6, sN, rateN / 1e6, sD / sN, 100 * diffMax / g_t,
+    print("  README row: | Goldschmidt (DPMFoam tutorial), %d steps | %d | %.3f s (%.3f M/s) | %.4f s (%.3f M/s) | %.1fx | %.2f %%: %s against 5 %% (DPMFoam's own cell/cellPoint change %s) |"
+          % (n, nP, sD, rateD / 1e6, sN, rateN / 1e6, sD / sN, 100 * diffMax / g_t, "PASS" if ok else "FAIL",
              "%.2f %%" % (100 * spread / g_t) if spread is not None else "not measured"))
     return 0 if ok else 2
 

@@ -10,9 +10,9 @@
 # Prints s per fluid step and particle-substeps/s of both (process CPU time, OpenFOAM's
 # ExecutionTime, first step excluded: start-up, injection, first octree), deanFoam's split
 # (fluid / DEM / locate / exchange), the ratio, and the accuracy check: the mean particle
-# velocity of both runs over the same simulated time, against DPMFoam's own change when its
-# U.air sampling goes from cellPoint to cell (a third run, DPMFoam again; bench/coupled/
-# goldschmidt_compare.py says why).
+# velocity of both runs over the same simulated time, within 5 % of g t (bench/coupled/
+# goldschmidt_compare.py says why), with DPMFoam's own change when its U.air sampling goes
+# from cellPoint to cell (a third run, DPMFoam again) printed beside it as context.
 # Work directory: $GOLDSCHMIDT_WORK (default /tmp/deandem-goldschmidt), wiped first.
 # A benchmark, not a test: timings on a loaded machine are not figures.
 set -eo pipefail
@@ -67,8 +67,8 @@ PY
 )
 
 # (a') The same DPMFoam run with U.air sampled by `cell` instead of the tutorial's `cellPoint`:
-# DPMFoam's own spread under a harmless change of its own, the accuracy tolerance
-# (goldschmidt_compare.py). Its timing is not used.
+# how far DPMFoam moves under a discretisation choice of its own, printed as context for the
+# accuracy check (goldschmidt_compare.py). Its timing is not used.
 cp -r "$work/dpm" "$work/dpmCell"
 (
     cd "$work/dpmCell"

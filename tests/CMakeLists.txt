@@ -47,6 +47,14 @@ if(TARGET deanDemCase)
                    ${CMAKE_CURRENT_BINARY_DIR}/coupling/analyticSettling)
   set_tests_properties(coupling.analyticSettling PROPERTIES LABELS verification
                        ENVIRONMENT "WM_PROJECT_DIR=/usr/share/openfoam" PASS_REGULAR_EXPRESSION "analytic settling: PASS")
+  # flow-validation item 8 as a focusing result: 36 spheres under drag and our H = 40 lift map
+  # (tools/liftDns/data, docs/lift-dns.md) end at the four face centres, 0.6 +- 0.05 (the script)
+  add_test(NAME coupling.liftMapFocusing
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupling/liftMapFocusing.sh $<TARGET_FILE:deanDemRun>
+                   ${CMAKE_CURRENT_BINARY_DIR}/coupling/liftMapFocusing
+                   ${PROJECT_SOURCE_DIR}/tools/liftDns/data/squareRe50_aH0.15_H40.block 9e-6 2)
+  set_tests_properties(coupling.liftMapFocusing PROPERTIES LABELS verification
+                       ENVIRONMENT "WM_PROJECT_DIR=/usr/share/openfoam" PASS_REGULAR_EXPRESSION "lift map focusing: PASS")
 endif()
 deandem_test(test_regression_peer regression regression/testPaperScenePeer.cpp)
 deandem_test(test_unit_batch unit unit/testBatchKernel.cpp)

@@ -6,7 +6,9 @@ added when 0 was not run and the first point lies within 0.25 of it; otherwise t
 the first computed point, so that no interpolation spans an uncomputed stretch). Otherwise a coefficientMap: a square section is symmetric about its
 diagonal, so f_s(s, t) = f_t(t, s) and a point computed at (s, t) also gives (t, s); the grid is
 the union of the computed positions, and a grid point that neither it nor its mirror image was
-computed at is an error (no interpolation).
+computed at is an error (no interpolation). The one exception is the duct centre (0, 0) when 0 is
+on the grid: the mirror symmetries y -> -y and z -> -z make both components vanish there exactly,
+so it is set to (0, 0) rather than run.
 Usage: csvToBlock.py OUT.block CSV [CSV...]
 """
 import csv
@@ -53,6 +55,8 @@ def main():
             o.write(f"    position        {fmt(ys)};\n    fL              {fmt(fl)};\n" + rng)
         return
     grid = sorted({y for y, _ in f})
+    if grid[0] == 0.0:
+        f.setdefault((0.0, 0.0), (0.0, 0.0))  # exact by the two mirror symmetries (docstring)
     fs, ft = [], []
     for s in grid:
         for t in grid:

@@ -70,7 +70,8 @@ int main(int argc, char** argv) {
                              static_cast<double>(c.haloBytes + c.migrateBytes),
                              static_cast<double>(c.rebuilds), c.stepSeconds, c.rebuildSeconds,
                              static_cast<double>(c.ghostsReceived), cpu,
-                             cpu - c.stepCpuSeconds - c.rebuildCpuSeconds};
+                             cpu - c.stepCpuSeconds - c.rebuildCpuSeconds,
+                             static_cast<double>(c.overlappedReturns), static_cast<double>(sim.rowsBeforeReturn())};
     const int P = session.size();
     std::vector<double> all(mine.size() * P, 0);
     for (std::size_t k = 0; k < mine.size(); ++k) all[session.rank() * mine.size() + k] = mine[k];
@@ -87,8 +88,9 @@ int main(int argc, char** argv) {
         for (int r = 0; r < P; ++r) {
             const double* q = all.data() + r * mine.size();
             std::printf("SCALING_RANK_%d=locals %.0f ghosts %.0f remote %.0f bytes/step %.0f rebuild-bytes %.0f "
-                        "rebuilds %.0f step-exchange-s %.4f rebuild-exchange-s %.4f cpu-s %.4f compute-cpu-s %.4f\n",
-                        r, q[0], q[1], q[7], q[2], q[3], q[4], q[5], q[6], q[8], q[9]);
+                        "rebuilds %.0f step-exchange-s %.4f rebuild-exchange-s %.4f cpu-s %.4f compute-cpu-s %.4f "
+                        "overlapped-returns %.0f rows-before-return %.0f\n",
+                        r, q[0], q[1], q[7], q[2], q[3], q[4], q[5], q[6], q[8], q[9], q[10], q[11]);
         }
     }
     return 0;

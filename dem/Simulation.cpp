@@ -149,13 +149,6 @@ void Simulation::setupRestored() {
     neighbours.rebuildFrom(particles, domain, walls, std::move(pairs), std::move(wallRows), decomposition, false);
 }
 
-void Simulation::updateGhosts() {
-    if (decomposition)
-        decomposition->updateGhosts(particles);
-    else
-        particles.updateGhosts();
-}
-
 void Simulation::reverseGhostForces() {
     if (decomposition)
         decomposition->reverseGhostForces(particles);
@@ -299,10 +292,18 @@ inline void contactRow(const ContactArrays& a, int i) {
 // a chunk holds (extreme polydispersity) goes through contactRow.
 // Only pairs in contact reach the kernel: a third of the listed pairs are not, and the
 // kernel (bound by its roots, divisions and multiplies) would spend as long on them.
-[[maybe_unused]] void hertzMindlinTsujiBatched(const ContactArrays& a) {
-    using batch::ContactChunk;
+// One coefficient set for every particle pair if all particles share a material (else null).
+const PairCoefficients* uniformPairCoefficients(const ContactArrays& a) {
+    int differ = 0;  // locals suffice: ghosts carry their owners' material
+    for (int i = 1; i < a.n; ++i) differ |= a.mat[i] ^ a.mat[0];
+    return a.n > 0 && !differ ? &a.table[a.mat[0] * a.nm + a.mat[0]] : nullptr;
+}
+
+// The pair contacts of rows [rowBegin, rowEnd) (forces on both partners, ghosts included).
+[[maybe_unused]] void pairRowsBatched(const ContactArrays& a, int rowBegin, int rowEnd,
+                                      const PairCoefficients* uniform) {
     using batch::PairChunk;
-    const int n = a.n;
+    const int n = rowEnd;
     const double* X = a.x->data();
     const double* V = a.v->data();
     const double* W = a.w->data();
@@ -315,20 +316,13 @@ inline void contactRow(const ContactArrays& a, int i) {
     const int* rowStart = a.rowStart;
     const int* partner = a.partner;
     const int nm = a.nm;
-    if (n == 0) return;
-    // One coefficient set for every particle pair if all particles share a material.
-    const PairCoefficients* uniform = nullptr;
-    int differ = 0;  // locals suffice: ghosts carry their owners' material
-    for (int i = 1; i < n; ++i) differ |= mat[i] ^ mat[0];
-    if (!differ) uniform = &a.table[mat[0] * nm + mat[0]];
     PairChunk pc;
-    ContactChunk wc;
     constexpr int cap = PairChunk::capacity;
     constexpr int maxRows = cap;
     int pairRow[cap];                 // row of each contact
     double discard[3];                // where pass 1 resets the history of pairs in contact
 
-    for (int i0 = 0; i0 < n;) {
+    for (int i0 = rowBegin; i0 < n;) {
         // A block: the rows from i0 with at most `cap` listed pairs in all (rowStart is
         // sorted: the first row end beyond the limit by bisection).
         const int kb0 = rowStart[i0];
@@ -419,9 +413,19 @@ inline void contactRow(const ContactArrays& a, int i) {
         }
         i0 += nr;
     }
+}
 
-    // Walls: the same law with R* = R, m* = m, in chunks of their own (a block of rows
-    // has only a few); their sums join f[i], t[i] after the pairs'.
+// Walls: the same law with R* = R, m* = m, in chunks of their own (a block of rows has only
+// a few); their sums join f[i], t[i] after the pairs'.
+[[maybe_unused]] void wallsBatched(const ContactArrays& a, const PairCoefficients* uniform) {
+    using batch::ContactChunk;
+    const int n = a.n;
+    const double* rad = a.rad;
+    const double* im = a.im;
+    const std::uint16_t* mat = a.mat;
+    const int nm = a.nm;
+    if (n == 0) return;
+    ContactChunk wc;
     const PairCoefficients* wallUniform = nullptr;
     if (uniform && a.nWalls > 0) {
         bool same = true;
@@ -474,6 +478,12 @@ inline void contactRow(const ContactArrays& a, int i) {
     flushWalls();
 }
 
+[[maybe_unused]] void hertzMindlinTsujiBatched(const ContactArrays& a) {
+    const PairCoefficients* uniform = uniformPairCoefficients(a);
+    pairRowsBatched(a, 0, a.n, uniform);
+    wallsBatched(a, uniform);
+}
+
 }  // namespace
 
 template <class Law, bool Diag>
@@ -495,6 +505,72 @@ void Simulation::contactLoop() {
     b.stickLoading = &loading;
     for (int i = 0; i < b.n; ++i) contactRow<Law, Diag>(b, i);
     if constexpr (Diag) energy.stickLoading += loading;
+}
+
+// Why: the force return is the step's second wait for the neighbours. Started as soon as
+// the forces on their ghosts are complete, it travels while this rank does the rest of its
+// contacts, so a neighbour that is a little late (jitter, not a slower share of the work)
+// costs nothing here. The forces on the other ranks' ghosts come only from the rows that
+// list such a ghost (rows hold the partners of their local particle, sorted by index, and
+// remote ghosts have the highest indices), so those rows go first. The neighbour list's
+// sort puts the cut axis slowest (Decomposition::cutAxis), which makes them two runs of
+// rows (none on a rank whose particles all have larger ids than their remote partners:
+// it starts the return at once); above maxRuns runs (rows unsorted, or scattered by migrations since the last sort)
+// the batches would be cut short too often, and the blocking order is used instead. Only the order of the force sums differs from
+// the blocking order (each pair is still computed once, by the same rank).
+bool Simulation::contactsOverlappingReturn() {
+    if (!decomposition || model != ContactModel::hertzMindlinTsuji) return false;
+#ifdef DEANDEM_SCALAR_CONTACT_LOOP
+    return false;
+#else
+    const int n = particles.nLocal();
+    if (rowRunsBuild_ != neighbours.builds) {
+        rowRunsBuild_ = neighbours.builds;
+        remoteRows_.clear();
+        otherRows_.clear();
+        const int firstRemote = decomposition->firstRemoteGhost(particles);
+        const std::vector<int>& rs = neighbours.rowStart;
+        const std::vector<int>& pt = neighbours.partner;
+        // A pair's row is its smaller id's, so only about half the rows near a cut list
+        // remote ghosts, interleaved with the others: runs of remote rows closer than
+        // maxGap rows are merged (the rows between them go first too, which is harmless).
+        constexpr int maxGap = 32;
+        auto remote = [&](int r) { return rs[r + 1] > rs[r] && pt[rs[r + 1] - 1] >= firstRemote; };
+        int prevEnd = 0;
+        for (int i = 0; i < n; ++i) {
+            if (!remote(i)) continue;
+            int e = i + 1;
+            while (e < n && remote(e)) ++e;
+            if (!remoteRows_.empty() && i - remoteRows_.back().second < maxGap)
+                remoteRows_.back().second = e;
+            else
+                remoteRows_.emplace_back(i, e);
+            i = e - 1;
+        }
+        for (const auto& r : remoteRows_) {
+            if (r.first > prevEnd) otherRows_.emplace_back(prevEnd, r.first);
+            prevEnd = r.second;
+        }
+        if (prevEnd < n) otherRows_.emplace_back(prevEnd, n);
+    }
+    // A run ends a batch early (up to a lane's width of wasted kernel slots per run).
+    const std::size_t maxRuns = 16 + static_cast<std::size_t>(n) / 256;
+    if (remoteRows_.size() > maxRuns) return false;
+    const ContactArrays a(particles, neighbours, walls, pairTable_, materials.size(), dt);
+    const PairCoefficients* uniform = uniformPairCoefficients(a);
+    for (const auto& r : remoteRows_) pairRowsBatched(a, r.first, r.second, uniform);
+    decomposition->startReverseGhostForces(particles);
+    for (const auto& r : otherRows_) pairRowsBatched(a, r.first, r.second, uniform);
+    wallsBatched(a, uniform);
+    decomposition->finishReverseGhostForces(particles);
+    return true;
+#endif
+}
+
+int Simulation::rowsBeforeReturn() const {
+    int r = 0;
+    for (const auto& run : remoteRows_) r += run.second - run.first;
+    return r;
 }
 
 void Simulation::computeForces() {
@@ -683,20 +759,25 @@ void Simulation::advance() {
         VelocityVerlet::initialIntegrate(particles, dt);
     }
     bool rebuild = neighbours.needsRebuild(particles);
-    // The rebuild is collective; a due load balance asks for one (the same on every rank).
-    if (decomposition) rebuild = decomposition->anyRank(rebuild || decomposition->wantsRebuild());
+    if (decomposition) {
+        // The rebuild is collective; a due load balance asks for one (the same on every
+        // rank). The vote and the ghost update go in one round (dropped on a rebuild).
+        rebuild = decomposition->voteAndUpdateGhosts(particles, rebuild || decomposition->wantsRebuild());
+    } else if (!rebuild)
+        particles.updateGhosts();
     if (rebuild) {
         neighbours.rebuild(particles, domain, walls, decomposition, migratingArrays(),
                            trackEnergy ? ledgerAttachments() : AttachedArrays());
         if (trackEnergy && !neighbours.lastOrder.empty()) permuteLedger(neighbours.lastOrder);
-    } else
-        updateGhosts();
+    }
     if (fused) {
-        switch (model) {
-            case ContactModel::hertzMindlinTsuji: contactLoop<HertzMindlinTsuji, false>(); break;
-            case ContactModel::linearSpringDashpot: contactLoop<LinearSpringDashpot, false>(); break;
+        if (!contactsOverlappingReturn()) {
+            switch (model) {
+                case ContactModel::hertzMindlinTsuji: contactLoop<HertzMindlinTsuji, false>(); break;
+                case ContactModel::linearSpringDashpot: contactLoop<LinearSpringDashpot, false>(); break;
+            }
+            reverseGhostForces();
         }
-        reverseGhostForces();
     } else {
         computeForces();
     }

@@ -143,6 +143,8 @@ public:
     double potentialEnergy() const;
     Vec3 totalMomentum() const;
     Vec3 localMomentum() const;  // of this rank's particles
+    // Rows computed before the force return starts, at the last overlapped step (0: none).
+    int rowsBeforeReturn() const;
 
 private:
     std::vector<PairCoefficients> pairTable_;
@@ -151,13 +153,18 @@ private:
     void beginLedgerStep();
     void closeLedgerStep();
     void permuteLedger(const std::vector<int>& order);
-    void updateGhosts();
     AttachedArrays ledgerAttachments();
     bool ledgerPrevValid_ = false;  // the ledger's parts at t were valid (beginLedgerStep)
     void reverseGhostForces();
     double sumOverRanks(double x) const { return decomposition ? decomposition->sumOverRanks(x) : x; }
     template <class Law, bool Diag>
     void contactLoop();
+    // The batched Hertz-Mindlin-Tsuji contacts with the force return overlapped: the rows
+    // with partners on other ranks first, then the return starts, then the other rows
+    // (false: not applicable, nothing done; see the .cpp).
+    bool contactsOverlappingReturn();
+    std::vector<std::pair<int, int>> remoteRows_, otherRows_;  // [begin, end) row runs
+    long rowRunsBuild_ = -1;                                   // neighbours.builds they are of
 };
 
 }  // namespace dem

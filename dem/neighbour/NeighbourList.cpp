@@ -76,6 +76,12 @@ void NeighbourList::rebuildFrom(ParticleStore& p, const Domain& domain, const st
         // matches the lattice order (1.0e7 against 1.0e7 particle-steps/s) and restores it
         // from a shuffled order (2.98e6 -> 1.08e7); a Morton (Z-curve) order was 10-35 %
         // slower than both.
+        // With a decomposition cut across a box axis, that axis goes slowest: the rows
+        // near the cut faces (the ones with partners on other ranks) are then two runs,
+        // which Simulation's overlapped force return needs (the order is as local).
+        const int cutAxis = dec ? dec->cutAxis() : -1;
+        const int slow = cutAxis >= 0 ? cutAxis : 2;
+        const int mid = slow == 2 ? 1 : 2, fast = slow == 0 ? 1 : 0;
         std::vector<std::uint64_t> key(n);
         const Vec3 lo = domain.lo, len = domain.length();
         std::uint32_t nc[3];
@@ -87,7 +93,7 @@ void NeighbourList::rebuildFrom(ParticleStore& p, const Domain& domain, const st
                 const double f = std::floor((p.position[i][d] - lo[d]) / len[d] * nc[d]);
                 c[d] = static_cast<std::uint32_t>(std::min(std::max(f, 0.0), static_cast<double>(nc[d] - 1)));
             }
-            key[i] = (static_cast<std::uint64_t>(c[2]) * nc[1] + c[1]) * nc[0] + c[0];
+            key[i] = (static_cast<std::uint64_t>(c[slow]) * nc[mid] + c[mid]) * nc[fast] + c[fast];
         }
         lastOrder.resize(n);
         for (int i = 0; i < n; ++i) lastOrder[i] = i;

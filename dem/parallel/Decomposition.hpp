@@ -5,8 +5,10 @@
 // at the points where a distributed run differs from a serial one:
 //   setup / restart     keepOwned: every rank holds the same full state; each keeps its own
 //   neighbour rebuild   migrate (after the domain's remap) and makeGhosts
-//   every step          updateGhosts (forward: positions, velocities, spins of ghosts)
-//                       reverseGhostForces (ghost forces back to their owners)
+//   every step          voteAndUpdateGhosts (the rebuild vote with the forward update:
+//                       positions, velocities, spins of ghosts), then the contacts with
+//                       start/finishReverseGhostForces (ghost forces back to their owners)
+//                       around the rows that do not need them
 //   diagnostics         reductions over ranks
 // SerialDecomposition is the one-process implementation: exactly what the serial code
 // does without a decomposition (Domain images, ParticleStore updates), so a run with it
@@ -26,7 +28,8 @@ struct CommStats {
     std::uint64_t reverseBytes = 0;  // ghost forces and torques (every step)
     std::uint64_t haloBytes = 0;     // full ghost state at rebuilds
     std::uint64_t migrateBytes = 0;  // migrating particles with their histories
-    std::uint64_t forwardExchanges = 0;  // updateGhosts calls
+    std::uint64_t forwardExchanges = 0;  // ghost updates
+    std::uint64_t overlappedReturns = 0; // force returns overlapped with contacts (start/finish)
     std::uint64_t rebuilds = 0;
     std::uint64_t ghostsReceived = 0;    // remote ghosts at the last rebuild
     // Wall time inside the exchanges (s): every step's ghost update, force return and
@@ -85,6 +88,32 @@ public:
     virtual void makeGhosts(ParticleStore& p, const Domain& d, double cutoff) = 0;
     virtual void updateGhosts(ParticleStore& p) = 0;
     virtual void reverseGhostForces(ParticleStore& p) = 0;
+
+    // The step's two exchanges in the form Simulation::advance uses, so that each rank
+    // waits for its neighbours once per step instead of three times (every wait takes the
+    // other rank's jitter since the last one: docs/scaling.md):
+    //   voteAndUpdateGhosts   the rebuild vote (anyRank(want)) together with the ghost
+    //                         update, in one round; true: a rebuild is due, and the ghosts
+    //                         are left as they were (the rebuild replaces them).
+    //   start/finishReverse   reverseGhostForces in two halves: start once the forces on
+    //                         the other ranks' ghosts are complete (the contact rows that
+    //                         have such ghosts as partners, firstRemoteGhost on), finish
+    //                         after the remaining rows, so the messages travel meanwhile.
+    // The defaults do it in the blocking order, as a serial run needs.
+    virtual bool voteAndUpdateGhosts(ParticleStore& p, bool want) {
+        if (anyRank(want)) return true;
+        updateGhosts(p);
+        return false;
+    }
+    virtual void startReverseGhostForces(ParticleStore&) {}
+    virtual void finishReverseGhostForces(ParticleStore& p) { reverseGhostForces(p); }
+    // Index of the first ghost owned by another rank (p.size() if there is none): the
+    // contact rows with a partner from there must run before startReverseGhostForces.
+    virtual int firstRemoteGhost(const ParticleStore& p) const { return p.size(); }
+    // The box axis across which the subdomains are cut (-1: none, or angular slabs): the
+    // neighbour list's spatial sort takes it as its slowest axis, so that the rows near the
+    // cut faces are two contiguous runs.
+    virtual int cutAxis() const { return -1; }
     // Like reverseGhostForces for other per-particle vectors (arrays sized p.size()): the
     // entries of remote ghosts go to their senders' particles, rotated back, and are
     // zeroed; periodic images are left to the caller (they follow the remote ghosts).

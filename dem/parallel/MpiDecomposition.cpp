@@ -8,7 +8,11 @@
 // face. At rebuilds the two faces go one after the other (MPI_Sendrecv, sizes first);
 // every step's position update and force return post both faces at once (non-blocking,
 // one wait), the messages told apart by the face they cross, which matters when both
-// faces lead to the same rank (two slabs across a periodic seam). Forces on remote
+// faces lead to the same rank (two slabs across a periodic seam). The rebuild vote is a
+// non-blocking all-reduce posted with the position update, and the force return is
+// started before the contact rows that do not involve remote ghosts and finished after
+// them, so a step waits for its neighbours once (docs/scaling.md: each wait costs the
+// other rank's jitter since the last one). Forces on remote
 // ghosts go back along the same lists, rotated back, then periodic images give theirs
 // to their owners. A contact is computed once, by the rank that owns its smaller id
 // (NeighbourList's row rule is unchanged), so its history lives with that particle and
@@ -72,10 +76,17 @@ void exchange(const std::vector<double>& out, int to, std::vector<double>& in, i
 
 }  // namespace
 
-MpiDecomposition::MpiDecomposition(int slabAxis) : slabAxis_(slabAxis) {
+struct MpiDecomposition::Requests {
+    MPI_Request fwd[5];  // the ghost update (4) and the vote
+    MPI_Request rev[4];
+};
+
+MpiDecomposition::MpiDecomposition(int slabAxis) : slabAxis_(slabAxis), requests_(std::make_unique<Requests>()) {
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
+
+MpiDecomposition::~MpiDecomposition() = default;
 
 void MpiDecomposition::configure(const Domain& d, double minWidth) {
     if (cuts_.empty()) {
@@ -261,10 +272,9 @@ void MpiDecomposition::makeGhosts(ParticleStore& p, const Domain& d, double cuto
 // Both faces at once (non-blocking): one synchronisation per exchange instead of two.
 // Messages are told apart by the face they cross (tag), which matters when both faces
 // lead to the same rank (two slabs across a periodic seam).
-void MpiDecomposition::updateGhosts(ParticleStore& p) {
-    const Timer timer(stats_.stepSeconds, stats_.stepCpuSeconds, exchangeCpu_);
+int MpiDecomposition::postGhostUpdate(ParticleStore& p) {
+    MPI_Request* req = requests_->fwd;
     p.updateGhosts();  // images first: they are sent too
-    MPI_Request req[4];
     int nr = 0;
     for (int side = 0; side < 2; ++side) {
         // What crosses face 1 - side of the neighbour there arrives from it.
@@ -290,7 +300,10 @@ void MpiDecomposition::updateGhosts(ParticleStore& p) {
             stats_.forwardBytes += out.size() * sizeof(double);
         }
     }
-    MPI_Waitall(nr, req, MPI_STATUSES_IGNORE);
+    return nr;
+}
+
+void MpiDecomposition::unpackGhostUpdate(ParticleStore& p) {
     for (int side = 0; side < 2; ++side)
         for (int g = 0; g < recvCount_[side]; ++g) {
             const double* q = fwdIn_[side].data() + g * forwardDoubles;
@@ -302,9 +315,46 @@ void MpiDecomposition::updateGhosts(ParticleStore& p) {
     ++stats_.forwardExchanges;
 }
 
+void MpiDecomposition::updateGhosts(ParticleStore& p) {
+    const Timer timer(stats_.stepSeconds, stats_.stepCpuSeconds, exchangeCpu_);
+    const int nr = postGhostUpdate(p);
+    MPI_Waitall(nr, requests_->fwd, MPI_STATUSES_IGNORE);
+    unpackGhostUpdate(p);
+}
+
+// The vote travels beside the ghost update (a non-blocking all-reduce), so the step waits
+// once for both. On a rebuild the update's messages are received and dropped: the same on
+// every rank, as the vote is.
+bool MpiDecomposition::voteAndUpdateGhosts(ParticleStore& p, bool want) {
+    const Timer timer(stats_.stepSeconds, stats_.stepCpuSeconds, exchangeCpu_);
+    MPI_Request* req = requests_->fwd;
+    const int nr = postGhostUpdate(p);
+    int v = want ? 1 : 0, r = 0;
+    MPI_Iallreduce(&v, &r, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD, &req[nr]);
+    MPI_Waitall(nr + 1, req, MPI_STATUSES_IGNORE);
+    if (r != 0) return true;
+    unpackGhostUpdate(p);
+    return false;
+}
+
+void MpiDecomposition::startReverseGhostForces(ParticleStore& p) {
+    const Timer timer(stats_.stepSeconds, stats_.stepCpuSeconds, exchangeCpu_);
+    startReturn(p);
+}
+
+void MpiDecomposition::finishReverseGhostForces(ParticleStore& p) {
+    const Timer timer(stats_.stepSeconds, stats_.stepCpuSeconds, exchangeCpu_);
+    finishReturn(p);
+    ++stats_.overlappedReturns;
+}
+
 void MpiDecomposition::reverseGhostForces(ParticleStore& p) {
     const Timer timer(stats_.stepSeconds, stats_.stepCpuSeconds, exchangeCpu_);
-    MPI_Request req[4];
+    startReturn(p);
+    finishReturn(p);
+}
+
+void MpiDecomposition::startReturn(ParticleStore& p) {
     int nr = 0;
     for (int side = 0; side < 2; ++side) {
         // Forces for what this rank sent across face `side` come back from there.
@@ -312,7 +362,7 @@ void MpiDecomposition::reverseGhostForces(ParticleStore& p) {
         const int from = slabs_.neighbour(rank_, side);
         if (from >= 0)
             MPI_Irecv(revIn_[side].data(), static_cast<int>(revIn_[side].size()), MPI_DOUBLE, from, 30 + side,
-                      MPI_COMM_WORLD, &req[nr++]);
+                      MPI_COMM_WORLD, &requests_->rev[nr++]);
     }
     for (int side = 0; side < 2; ++side) {
         // The ghosts of phase `side` came from across face 1 - side: their forces go back there.
@@ -328,11 +378,16 @@ void MpiDecomposition::reverseGhostForces(ParticleStore& p) {
         const int to = slabs_.neighbour(rank_, 1 - side);
         if (to >= 0) {
             MPI_Isend(out.data(), static_cast<int>(out.size()), MPI_DOUBLE, to, 30 + side, MPI_COMM_WORLD,
-                      &req[nr++]);
+                      &requests_->rev[nr++]);
             stats_.reverseBytes += out.size() * sizeof(double);
         }
     }
-    MPI_Waitall(nr, req, MPI_STATUSES_IGNORE);
+    nRevReq_ = nr;
+}
+
+void MpiDecomposition::finishReturn(ParticleStore& p) {
+    MPI_Waitall(nRevReq_, requests_->rev, MPI_STATUSES_IGNORE);
+    nRevReq_ = 0;
     for (int side = 0; side < 2; ++side) {
         const Transform& T = sendMap_[side];
         for (std::size_t m = 0; m < send_[side].size(); ++m) {
@@ -344,6 +399,12 @@ void MpiDecomposition::reverseGhostForces(ParticleStore& p) {
     }
     p.reverseGhostForces();  // then the images' (with what they received) to their owners
 }
+
+int MpiDecomposition::firstRemoteGhost(const ParticleStore& p) const {
+    return recvCount_[0] + recvCount_[1] > 0 ? std::min(recvStart_[0], recvStart_[1]) : p.size();
+}
+
+int MpiDecomposition::cutAxis() const { return size_ > 1 && !slabs_.angular() ? slabs_.axis() : -1; }
 
 void MpiDecomposition::reverseGhostVectors(ParticleStore& /*p: the arrays hold the values*/, const AttachedArrays& arrays) {
     const Timer timer(stats_.stepSeconds, stats_.stepCpuSeconds, exchangeCpu_);

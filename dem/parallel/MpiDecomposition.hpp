@@ -5,11 +5,14 @@
 #include "dem/parallel/Decomposition.hpp"
 #include "dem/parallel/Slabs.hpp"
 
+#include <memory>
+
 namespace dem {
 
 class MpiDecomposition final : public Decomposition {
 public:
     explicit MpiDecomposition(int slabAxis = -1);
+    ~MpiDecomposition() override;
     int rank() const override { return rank_; }
     int size() const override { return size_; }
     const Slabs& slabs() const { return slabs_; }
@@ -23,6 +26,11 @@ public:
     void makeGhosts(ParticleStore& p, const Domain& d, double cutoff) override;
     void updateGhosts(ParticleStore& p) override;
     void reverseGhostForces(ParticleStore& p) override;
+    bool voteAndUpdateGhosts(ParticleStore& p, bool want) override;
+    void startReverseGhostForces(ParticleStore& p) override;
+    void finishReverseGhostForces(ParticleStore& p) override;
+    int firstRemoteGhost(const ParticleStore& p) const override;
+    int cutAxis() const override;
     void reverseGhostVectors(ParticleStore& p, const AttachedArrays& arrays) override;
     bool anyRank(bool x) override;
     double sumOverRanks(double x) override;
@@ -38,6 +46,11 @@ public:
 
 private:
     void configure(const Domain& d, double minWidth = 0);
+    // The ghost update's messages: posts them into requests_->fwd, returns how many (<= 4).
+    int postGhostUpdate(ParticleStore& p);
+    void unpackGhostUpdate(ParticleStore& p);
+    void startReturn(ParticleStore& p);   // the force return's two halves (untimed)
+    void finishReturn(ParticleStore& p);
     std::vector<double> cuts_;   // given interior cuts (empty: equal widths)
     // Measures the interval's cost and moves the cuts (collective; before a migration).
     void rebalance(const ParticleStore& p);
@@ -49,6 +62,9 @@ private:
     int recvStart_[2] = {0, 0};  // remote ghosts received in phase 0 / 1 (from face 1 / 0)
     int recvCount_[2] = {0, 0};
     std::vector<double> fwdOut_[2], fwdIn_[2], revOut_[2], revIn_[2];  // kept: no allocation per step
+    struct Requests;                    // MPI_Request arrays (mpi.h stays out of this header)
+    std::unique_ptr<Requests> requests_;  // the force return's live between start and finish
+    int nRevReq_ = 0;
     LoadBalanceSettings balance_;
     long stepsSinceBalance_ = 0;
     double cutoff_ = 0;              // of the last makeGhosts: the narrowest slab allowed

@@ -229,6 +229,10 @@ TEST_P(Decomposed, ShortRunMatchesSerialTrajectories) {
     peer.neighbours.sortInterval = 1;
     std::unique_ptr<Decomposition> dec = decomposed(c);
     par.decomposition = dec.get();
+    // Sorted at every rebuild, as production cases are every 10th (demProperties
+    // neighbourSearch.sortInterval): the rows near the cuts form the few runs that the
+    // overlapped force return needs (checked below).
+    par.neighbours.sortInterval = 1;
     par.setupRestored();  // distributes the running state with its forces and histories
     const long contactsAtStart = contactsWithHistory(par);
     std::set<Id> expected(start.particles.id.begin(), start.particles.id.begin() + n);
@@ -271,6 +275,15 @@ TEST_P(Decomposed, ShortRunMatchesSerialTrajectories) {
             EXPECT_GT(moved, 1e-3 * w) << "the balance left the cuts at equal widths";
             std::printf("[%s np %d] %llu load balances, last imbalance %.3f\n", c.name, session->size(),
                         static_cast<unsigned long long>(dec->stats().balances), dec->stats().imbalance);
+        }
+        // Every step's force return overlaps the contacts (Simulation::
+        // contactsOverlappingReturn: rows sorted, a few runs near the cuts), so these
+        // trajectories test that order rather than the blocking one.
+        const unsigned long long overlapped = dec->stats().overlappedReturns;
+        std::printf("[%s np %d] %llu of %d force returns overlapped with the contacts (rank 0)\n", c.name,
+                    session->size(), overlapped, steps);
+        if (session->size() > 1) {
+            EXPECT_EQ(overlapped, static_cast<unsigned long long>(steps));
         }
         const Difference e = compare(peer.particles, serial.particles, serial.domain);
         std::printf("[%s np %d] after %d steps: max |dx|/L = %.3g, max |dv|/v0 = %.3g, max |dw| = %.3g rad/s "

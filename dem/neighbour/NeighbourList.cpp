@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace dem {
 
@@ -108,10 +109,19 @@ void NeighbourList::rebuildFrom(ParticleStore& p, const Domain& domain, const st
         domain.makeGhosts(p, cut);
     const int nAll = p.size();
 
-    // 3. Linked cells over the box grown by the cutoff (ghosts live there), counting sort.
+    // 3. Linked cells over the bounding box of the locals and ghosts, counting sort. Not
+    // the domain's box: on one of many ranks that would be mostly empty cells (the lists
+    // do not depend on the grid: a row is every partner within the cutoff, sorted).
     {
-    const Vec3 lo = domain.lo - Vec3::Constant(cut);
-    const Vec3 ext = domain.length() + Vec3::Constant(2 * cut);
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
+    Vec3 hi = -lo;
+    for (int i = 0; i < nAll; ++i) {
+        lo = lo.cwiseMin(p.position[i]);
+        hi = hi.cwiseMax(p.position[i]);
+    }
+    if (nAll == 0) lo = hi = Vec3::Zero();
+    lo -= Vec3::Constant(cut);
+    const Vec3 ext = hi - lo + Vec3::Constant(cut);
     int nc[3];
     double inv[3];
     for (int d = 0; d < 3; ++d) nc[d] = std::max(1, static_cast<int>(std::floor(ext[d] / cut)));

@@ -524,11 +524,12 @@ bool Simulation::contactsOverlappingReturn() {
     return false;
 #else
     const int n = particles.nLocal();
-    if (rowRunsBuild_ != neighbours.builds) {
-        rowRunsBuild_ = neighbours.builds;
+    const int firstRemote = decomposition->firstRemoteGhost(particles);
+    const long key[4] = {neighbours.builds, n, static_cast<long>(neighbours.partner.size()), firstRemote};
+    if (!std::equal(key, key + 4, rowRunsKey_)) {
+        std::copy(key, key + 4, rowRunsKey_);
         remoteRows_.clear();
         otherRows_.clear();
-        const int firstRemote = decomposition->firstRemoteGhost(particles);
         const std::vector<int>& rs = neighbours.rowStart;
         const std::vector<int>& pt = neighbours.partner;
         // A pair's row is its smaller id's, so only about half the rows near a cut list

@@ -164,7 +164,9 @@ private:
     // (false: not applicable, nothing done; see the .cpp).
     bool contactsOverlappingReturn();
     std::vector<std::pair<int, int>> remoteRows_, otherRows_;  // [begin, end) row runs
-    long rowRunsBuild_ = -1;                                   // neighbours.builds they are of
+    // What the runs were made for (neighbours.builds, locals, listed pairs, first remote
+    // ghost): builds alone is restored by a checkpoint and could match a different list.
+    long rowRunsKey_[4] = {-1, -1, -1, -1};
 };
 
 }  // namespace dem

@@ -119,7 +119,12 @@ void NeighbourList::rebuildFrom(ParticleStore& p, const Domain& domain, const st
         lo = lo.cwiseMin(p.position[i]);
         hi = hi.cwiseMax(p.position[i]);
     }
-    if (nAll == 0) lo = hi = Vec3::Zero();
+    if (nAll == 0) lo = hi = domain.lo;
+    // Within the domain's box grown by the cutoff (ghosts live there): one escaped particle
+    // must not coarsen every cell through the cell cap below; the edge cells take it.
+    lo = lo.cwiseMax(domain.lo - Vec3::Constant(cut));
+    hi = hi.cwiseMin(domain.lo + domain.length() + Vec3::Constant(cut));
+    hi = hi.cwiseMax(lo);
     lo -= Vec3::Constant(cut);
     const Vec3 ext = hi - lo + Vec3::Constant(cut);
     int nc[3];

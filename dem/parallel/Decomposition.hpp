@@ -89,9 +89,9 @@ public:
     virtual void updateGhosts(ParticleStore& p) = 0;
     virtual void reverseGhostForces(ParticleStore& p) = 0;
 
-    // The step's two exchanges in the form Simulation::advance uses, so that each rank
-    // waits for its neighbours once per step instead of three times (every wait takes the
-    // other rank's jitter since the last one: docs/scaling.md):
+    // The step's two exchanges in the form Simulation::advance uses: two waits per step
+    // instead of three, and the second with the contact rows that do not need it in
+    // between (every wait takes the other rank's jitter since the last one: docs/scaling.md):
     //   voteAndUpdateGhosts   the rebuild vote (anyRank(want)) together with the ghost
     //                         update, in one round; true: a rebuild is due, and the ghosts
     //                         are left as they were (the rebuild replaces them).

@@ -253,6 +253,7 @@ TEST_P(Decomposed, ShortRunMatchesSerialTrajectories) {
     Simulation all;
     const bool root = gatherSimulation(par, all);
     const double migrated = dec->sumOverRanks(static_cast<double>(dec->stats().migrateBytes));
+    const double overlapped = dec->sumOverRanks(static_cast<double>(dec->stats().overlappedReturns));
     if (root) {
         const Difference d = compare(all.particles, serial.particles, serial.domain);
         const int crossed = compare(start.particles, serial.particles, serial.domain).throughSeam;
@@ -279,11 +280,10 @@ TEST_P(Decomposed, ShortRunMatchesSerialTrajectories) {
         // Every step's force return overlaps the contacts (Simulation::
         // contactsOverlappingReturn: rows sorted, a few runs near the cuts), so these
         // trajectories test that order rather than the blocking one.
-        const unsigned long long overlapped = dec->stats().overlappedReturns;
-        std::printf("[%s np %d] %llu of %d force returns overlapped with the contacts (rank 0)\n", c.name,
-                    session->size(), overlapped, steps);
+        std::printf("[%s np %d] %.0f of %d force returns overlapped with the contacts (all ranks)\n", c.name,
+                    session->size(), overlapped, steps * session->size());
         if (session->size() > 1) {
-            EXPECT_EQ(overlapped, static_cast<unsigned long long>(steps));
+            EXPECT_EQ(overlapped, static_cast<double>(steps) * session->size());
         }
         const Difference e = compare(peer.particles, serial.particles, serial.domain);
         std::printf("[%s np %d] after %d steps: max |dx|/L = %.3g, max |dv|/v0 = %.3g, max |dw| = %.3g rad/s "

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace dem {
 
@@ -76,6 +77,12 @@ void NeighbourList::rebuildFrom(ParticleStore& p, const Domain& domain, const st
         // matches the lattice order (1.0e7 against 1.0e7 particle-steps/s) and restores it
         // from a shuffled order (2.98e6 -> 1.08e7); a Morton (Z-curve) order was 10-35 %
         // slower than both.
+        // With a decomposition cut across a box axis, that axis goes slowest: the rows
+        // near the cut faces (the ones with partners on other ranks) are then two runs,
+        // which Simulation's overlapped force return needs (the order is as local).
+        const int cutAxis = dec ? dec->cutAxis() : -1;
+        const int slow = cutAxis >= 0 ? cutAxis : 2;
+        const int mid = slow == 2 ? 1 : 2, fast = slow == 0 ? 1 : 0;
         std::vector<std::uint64_t> key(n);
         const Vec3 lo = domain.lo, len = domain.length();
         std::uint32_t nc[3];
@@ -87,7 +94,7 @@ void NeighbourList::rebuildFrom(ParticleStore& p, const Domain& domain, const st
                 const double f = std::floor((p.position[i][d] - lo[d]) / len[d] * nc[d]);
                 c[d] = static_cast<std::uint32_t>(std::min(std::max(f, 0.0), static_cast<double>(nc[d] - 1)));
             }
-            key[i] = (static_cast<std::uint64_t>(c[2]) * nc[1] + c[1]) * nc[0] + c[0];
+            key[i] = (static_cast<std::uint64_t>(c[slow]) * nc[mid] + c[mid]) * nc[fast] + c[fast];
         }
         lastOrder.resize(n);
         for (int i = 0; i < n; ++i) lastOrder[i] = i;
@@ -102,10 +109,24 @@ void NeighbourList::rebuildFrom(ParticleStore& p, const Domain& domain, const st
         domain.makeGhosts(p, cut);
     const int nAll = p.size();
 
-    // 3. Linked cells over the box grown by the cutoff (ghosts live there), counting sort.
+    // 3. Linked cells over the bounding box of the locals and ghosts, counting sort. Not
+    // the domain's box: on one of many ranks that would be mostly empty cells (the lists
+    // do not depend on the grid: a row is every partner within the cutoff, sorted).
     {
-    const Vec3 lo = domain.lo - Vec3::Constant(cut);
-    const Vec3 ext = domain.length() + Vec3::Constant(2 * cut);
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
+    Vec3 hi = -lo;
+    for (int i = 0; i < nAll; ++i) {
+        lo = lo.cwiseMin(p.position[i]);
+        hi = hi.cwiseMax(p.position[i]);
+    }
+    if (nAll == 0) lo = hi = domain.lo;
+    // Within the domain's box grown by the cutoff (ghosts live there): one escaped particle
+    // must not coarsen every cell through the cell cap below; the edge cells take it.
+    lo = lo.cwiseMax(domain.lo - Vec3::Constant(cut));
+    hi = hi.cwiseMin(domain.lo + domain.length() + Vec3::Constant(cut));
+    hi = hi.cwiseMax(lo);
+    lo -= Vec3::Constant(cut);
+    const Vec3 ext = hi - lo + Vec3::Constant(cut);
     int nc[3];
     double inv[3];
     for (int d = 0; d < 3; ++d) nc[d] = std::max(1, static_cast<int>(std::floor(ext[d] / cut)));

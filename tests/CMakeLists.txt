@@ -193,14 +193,15 @@ if(TARGET deanFoam)
                        ENVIRONMENT "${_flow_env}" PASS_REGULAR_EXPRESSION "goldschmidt smoke: PASS")
   # coupling/deanFoam/CellTets.H (cached tets for locate and cellPoint sampling) against
   # polyMesh::pointInCell, cellPointWeight and interpolationCellPoint on a warped mesh
-  # (testCellTets.C: same decisions exactly, weights and values to 1e-12)
+  # (testCellTets.C: same decisions exactly, weights and values to 1e-12), and on the same
+  # mesh scaled to um cells against the exact interpolation of a linear field (1e-12)
   add_executable(test_coupling_celltets coupling/testCellTets.C)
   target_include_directories(test_coupling_celltets PRIVATE ${PROJECT_SOURCE_DIR}/coupling/deanFoam)
   target_link_libraries(test_coupling_celltets PRIVATE OpenFOAM::finiteVolume ${DEANDEM_FOAM_PSTREAM})
   add_test(NAME coupling.cellTets
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupling/cellTets.sh $<TARGET_FILE:test_coupling_celltets> ${_flow_work}/cellTets)
   set_tests_properties(coupling.cellTets PROPERTIES LABELS unit
-                       ENVIRONMENT "${_flow_env}" PASS_REGULAR_EXPRESSION "cell tets: PASS")
+                       ENVIRONMENT "${_flow_env}" PASS_REGULAR_EXPRESSION "cell tets: both scales PASS")
   # unknown coupling mode: the error names the key and lists the valid modes
   add_test(NAME coupling.badInput COMMAND /usr/bin/python3 ${_coupled} badInput ${_flow_work}/coupledBad)
   set_tests_properties(coupling.badInput PROPERTIES LABELS unit

@@ -13,7 +13,22 @@
         contract multiply-adds that Debian's libOpenFOAM does not; weights
         are O(1), so 1e-12 is ~1e4 ulp), and CellTets::interpolate equal to
         interpolationCellPoint::interpolate to 1e-12 relative on a linear
-        field (which cellPoint reproduces).
+        field (both paths must agree, whatever the field's point values);
+      - for the points inside: with exact nodal values of a linear field f
+        (f at the cell centre and at the mesh points), CellTets::interpolate
+        equals f(p) to 1e-12 (relative to f's range over the mesh). The
+        analytic reference: barycentric (P1) interpolation on a tet is exact
+        for linear functions, and cellPoint is that interpolation on the
+        tet (cell centre, face triangle). Round-off: weights O(1) from
+        inv(T) (p - d), ~1e-15; 1e-12 leaves ~1e3 ulp.
+    With -umScale (cellTets.sh's second case: the same block scaled by 1e-5,
+    cells of ~2.5 um): OpenFOAM's pointToBarycentric calls every tet
+    degenerate there (|det| < SMALL absolute, asserted, so the case tests
+    that regime) and cellPointWeight gives 1/4 weights; CellTets uses the
+    relative test (CellTets.H) and is checked against the exact linear
+    interpolation above and pointInCell, not against cellPointWeight's
+    weights (their error on the linear field is printed, for the record).
+    And a mesh flagged moving is refused with CellTets' FatalError.
     Prints "cell tets: PASS" or the first failures.
 \*---------------------------------------------------------------------------*/
 
@@ -26,29 +41,67 @@
 
 int main(int argc, char *argv[])
 {
+    argList::addBoolOption
+    (
+        "umScale",
+        "um cells: compare with the exact linear interpolation, not cellPointWeight"
+    );
     #include "setRootCase.H"
     #include "createTime.H"
     #include "createMesh.H"
 
+    const bool umScale = args.found("umScale");
     Foam::deanDem::CellTets tets(mesh);
     Random rnd(20261214);
 
-    // A linear field: its cellPoint interpolation at any point is exact
-    // away from boundaries, and both paths must agree everywhere anyway.
+    // A linear field, its point values by volPointInterpolation as
+    // interpolationCellPoint takes them (inverse-distance weights: not exact
+    // for a linear field on this skewed mesh, but both paths must agree).
     volScalarField f
     (
         IOobject("f", runTime.timeName(), mesh),
         mesh,
         dimensionedScalar("zero", dimless, 0)
     );
+    // In the mesh's length scale L, so f varies by O(1) across the mesh at any
+    // scale (on the um mesh a field in metres would vary by 1e-5 only, and a
+    // wrong weight would hide under the 1e-12).
+    const scalar L = mag(mesh.bounds().span());
+    const point x0 = mesh.bounds().min();
+    const vector grad(1/L, 2/L, -3/L);
+    auto fExact = [&](const point& x) { return 1 + (grad & (x - x0)); };
     const vectorField& C = mesh.C().primitiveField();
-    f.primitiveFieldRef() = 1 + C.component(0) + 2*C.component(1) - 3*C.component(2);
+    f.primitiveFieldRef() = 1 + ((C - x0) & grad);
     f.correctBoundaryConditions();
     interpolationCellPoint<scalar> fi(f);
     const pointScalarField fp(volPointInterpolation::New(mesh).interpolate(f));
+    // The exact nodal values: f at the cell centres (the tets' apex) and points.
+    const scalarField fcExact(1 + ((mesh.cellCentres() - x0) & grad));
+    const scalarField fpExact(1 + ((mesh.points() - x0) & grad));
+    // range of f over the mesh: the scale of the exact-interpolation error
+    const scalar fRange = mag(grad)*L;
+
+    // The regime: on the um mesh every tet must be degenerate by OpenFOAM's
+    // absolute test (else the case would not test CellTets' relative one); on
+    // the mm mesh none.
+    label nTets = 0, nAbsDegenerate = 0;
+    forAll(mesh.cells(), celli)
+    {
+        for (const tetIndices& tetIs : polyMeshTetDecomposition::cellTetIndices(mesh, celli))
+        {
+            barycentric bary;
+            ++nTets;
+            if (mag(tetIs.tet(mesh).pointToBarycentric(mesh.cellCentres()[celli], bary)) < SMALL) ++nAbsDegenerate;
+        }
+    }
+    Info<< "cell tets: " << nTets << " tets, " << nAbsDegenerate
+        << " with |det| < SMALL (OpenFOAM's degenerate)" << nl;
+    const bool regimeOk = umScale ? (nAbsDegenerate == nTets) : (nAbsDegenerate == 0);
+    if (!regimeOk) Info<< "cell tets: the mesh is not in the regime this case tests (-umScale " << umScale << ")" << nl;
 
     label nTested = 0, nInside = 0, nBadInside = 0, nBadTet = 0, nBadWeight = 0, nBadValue = 0;
-    scalar maxW = 0, maxV = 0;
+    label nBadExact = 0;
+    scalar maxW = 0, maxV = 0, maxE = 0, maxEFoam = 0;
     forAll(mesh.cells(), celli)
     {
         const boundBox bb(mesh.cells()[celli].points(mesh.faces(), mesh.points()), false);
@@ -68,6 +121,17 @@ int main(int argc, char *argv[])
             ++nInside;
             const cellPointWeight cpw(mesh, p, celli);
             const Foam::deanDem::CellPointSample s = tets.weights(p, celli);
+            // exact linear interpolation (header comment), both meshes
+            const scalar e = mag(Foam::deanDem::CellTets::interpolate(s, fcExact, fpExact) - fExact(p))/fRange;
+            maxE = max(maxE, e);
+            if (e > 1e-12 && nBadExact++ < 5) Info<< "linear field not reproduced: error " << e << " in cell " << celli << " point " << p << nl;
+            {
+                const barycentric& wf = cpw.weights();
+                const triFace& tf = cpw.faceVertices();
+                const scalar vf = fcExact[celli]*wf[0] + fpExact[tf[0]]*wf[1] + fpExact[tf[1]]*wf[2] + fpExact[tf[2]]*wf[3];
+                maxEFoam = max(maxEFoam, mag(vf - fExact(p))/fRange);
+            }
+            if (umScale) continue;  // cellPointWeight is degenerate there (header comment)
             if (s.fv != cpw.faceVertices())
             {
                 if (nBadTet++ < 5) Info<< "tet differs: cell " << celli << " point " << p << nl;
@@ -86,10 +150,30 @@ int main(int argc, char *argv[])
     }
     Info<< "cell tets: " << nTested << " points, " << nInside << " inside their cell; inside() differs "
         << nBadInside << ", tet differs " << nBadTet << ", max weight difference " << maxW
-        << ", max relative value difference " << maxV << nl;
+        << ", max relative value difference " << maxV << nl
+        << "cell tets: linear field, exact nodal values: max error " << maxE
+        << " (CellTets), " << maxEFoam << " (OpenFOAM's cellPointWeight), relative to f's range" << nl;
     // not vacuous: a good share of the points must be inside (about a fifth are, the box
     // grown by a fifth each side and a skewed cell filling part of its box)
-    const bool ok = nInside > nTested/10 && nBadInside == 0 && nBadTet == 0 && nBadWeight == 0 && nBadValue == 0;
+    // A moving mesh is refused (CellTets.H caches a static mesh's tets): the
+    // FatalError, thrown here, names the cause.
+    bool refusedMoving = false;
+    mesh.moving(true);
+    FatalError.throwExceptions();
+    try
+    {
+        tets.inside(mesh.C()[0], 0);
+    }
+    catch (const Foam::error& e)
+    {
+        refusedMoving = e.message().find("static mesh") != std::string::npos;
+        Info<< "cell tets: the FatalError: " << e.message().c_str() << nl;
+    }
+    FatalError.dontThrowExceptions();
+    mesh.moving(false);
+    Info<< "cell tets: moving mesh refused with the static-mesh FatalError: " << refusedMoving << nl;
+    const bool ok = refusedMoving && regimeOk && nInside > nTested/10 && nBadInside == 0 && nBadTet == 0
+        && nBadWeight == 0 && nBadValue == 0 && nBadExact == 0;
     Info<< "cell tets: " << (ok ? "PASS" : "FAIL") << endl;
     return ok ? 0 : 1;
 }

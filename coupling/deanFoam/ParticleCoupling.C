@@ -1127,33 +1127,24 @@ void ParticleCoupling::sampleFluid(const vectorField& meanPressureForce)
     // or sampled (a quarter of the sampling cost with cellPoint, whose every interpolate call
     // searches the particle's tet again).
     const bool needGradU = opt_.saffmanMei || stresslet_;
-    const volTensorField gradU
-    (
-        needGradU ? fvc::grad(U_)
-      : tmp<volTensorField>::New
-        (
-            IOobject("gradUunused", mesh_.time().timeName(), mesh_), mesh_,
-            dimensionedTensor(dimless/dimTime, Zero)
-        )
-    );
+    // (Not needed: no field at all, rather than a zero field allocated every
+    // step; every use below is behind needGradU / needGradP.)
+    tmp<volTensorField> tgradU;
+    if (needGradU)
+    {
+        tgradU = fvc::grad(U_);
+    }
     // The whole kinematic pressure gradient: the periodic part the solver
     // keeps in p and the mean part the driving force stands in for (without
     // it a fixed bed in model B would not carry the bed's pressure drop).
     // Only with the pressure-gradient force (it is the only user; a tenth of the coupling's
     // cost on the Goldschmidt scene when computed for nothing).
     const bool needGradP = opt_.pressureGradient;
-    volVectorField gradp
-    (
-        needGradP ? fvc::grad(p_)
-      : tmp<volVectorField>::New
-        (
-            IOobject("gradpUnused", mesh_.time().timeName(), mesh_), mesh_,
-            dimensionedVector(dimVelocity/dimTime, Zero)
-        )
-    );
+    tmp<volVectorField> tgradp;
     if (needGradP)
     {
-        gradp.primitiveFieldRef() -= meanPressureForce;
+        tgradp = fvc::grad(p_);
+        tgradp.ref().primitiveFieldRef() -= meanPressureForce;
     }
     // sampleKernel: the velocity the particles see is U averaged with the
     // deposition kernel, so a particle larger than the cells does not sample
@@ -1187,15 +1178,15 @@ void ParticleCoupling::sampleFluid(const vectorField& meanPressureForce)
         }
         const volPointInterpolation& vpi = volPointInterpolation::New(mesh_);
         pU = vpi.interpolate(Us);
-        if (needGradU) pG = vpi.interpolate(gradU);
-        if (needGradP) pP = vpi.interpolate(gradp);
+        if (needGradU) pG = vpi.interpolate(tgradU());
+        if (needGradP) pP = vpi.interpolate(tgradp());
         if (needAlpha) pA = vpi.interpolate(alpha_);
     }
     else
     {
         iU = interpolation<vector>::New(interpolation_, Us);
-        if (needGradU) iG = interpolation<tensor>::New(interpolation_, gradU);
-        if (needGradP) iP = interpolation<vector>::New(interpolation_, gradp);
+        if (needGradU) iG = interpolation<tensor>::New(interpolation_, tgradU());
+        if (needGradP) iP = interpolation<vector>::New(interpolation_, tgradp());
         if (needAlpha) iA = interpolation<scalar>::New(interpolation_, alpha_);
     }
 
@@ -1214,8 +1205,8 @@ void ParticleCoupling::sampleFluid(const vectorField& meanPressureForce)
         {
             const CellPointSample cs = tets_->weights(x, c);
             u = CellTets::interpolate(cs, Us.primitiveField(), pU().primitiveField());
-            if (needGradU) g = CellTets::interpolate(cs, gradU.primitiveField(), pG().primitiveField());
-            if (needGradP) gp = CellTets::interpolate(cs, gradp.primitiveField(), pP().primitiveField());
+            if (needGradU) g = CellTets::interpolate(cs, tgradU().primitiveField(), pG().primitiveField());
+            if (needGradP) gp = CellTets::interpolate(cs, tgradp().primitiveField(), pP().primitiveField());
             if (needAlpha) a = CellTets::interpolate(cs, alpha_.primitiveField(), pA().primitiveField());
         }
         else

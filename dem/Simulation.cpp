@@ -515,9 +515,10 @@ void Simulation::contactLoop() {
 // remote ghosts have the highest indices), so those rows go first. The neighbour list's
 // sort puts the cut axis slowest (Decomposition::cutAxis), which makes them two runs of
 // rows (none on a rank whose particles all have larger ids than their remote partners:
-// it starts the return at once); above maxRuns runs (rows unsorted, or scattered by migrations since the last sort)
-// the batches would be cut short too often, and the blocking order is used instead. Only the order of the force sums differs from
-// the blocking order (each pair is still computed once, by the same rank).
+// it starts the return at once); above maxRuns runs (rows unsorted, or scattered by
+// migrations since the last sort) the batches would be cut short too often, and the
+// blocking order is used instead. Only the order of the force sums differs from the
+// blocking order (each pair is still computed once, by the same rank).
 bool Simulation::contactsOverlappingReturn() {
     if (!decomposition || model != ContactModel::hertzMindlinTsuji) return false;
 #ifdef DEANDEM_SCALAR_CONTACT_LOOP

@@ -12,9 +12,9 @@
 // non-blocking all-reduce posted with the position update, and the force return is
 // started before the contact rows that do not involve remote ghosts and finished after
 // them: two waits per step instead of three, the second overlapped with work
-// (docs/scaling.md: each wait costs the other rank's jitter since the last one). Forces on remote
-// ghosts go back along the same lists, rotated back, then periodic images give theirs
-// to their owners. A contact is computed once, by the rank that owns its smaller id
+// (docs/scaling.md: each wait costs the other rank's jitter since the last one). Forces
+// on remote ghosts go back along the same lists, rotated back, then periodic images give
+// theirs to their owners. A contact is computed once, by the rank that owns its smaller id
 // (NeighbourList's row rule is unchanged), so its history lives with that particle and
 // migrates with it.
 #include "dem/parallel/MpiDecomposition.hpp"

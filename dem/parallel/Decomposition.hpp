@@ -86,25 +86,21 @@ public:
     // Creates all ghosts (periodic and rotational images, other ranks' particles) within
     // `cutoff` of this subdomain. Ghosts of other ranks have ghostOwner -1.
     virtual void makeGhosts(ParticleStore& p, const Domain& d, double cutoff) = 0;
-    virtual void updateGhosts(ParticleStore& p) = 0;
     virtual void reverseGhostForces(ParticleStore& p) = 0;
 
     // The step's two exchanges in the form Simulation::advance uses: two waits per step
     // instead of three, and the second with the contact rows that do not need it in
     // between (every wait takes the other rank's jitter since the last one: docs/scaling.md):
     //   voteAndUpdateGhosts   the rebuild vote (anyRank(want)) together with the ghost
-    //                         update, in one round; true: a rebuild is due, and the ghosts
-    //                         are left as they were (the rebuild replaces them).
+    //                         update (positions, velocities, spins), in one round; true: a
+    //                         rebuild is due, and the ghosts are left as they were (the
+    //                         rebuild replaces them).
     //   start/finishReverse   reverseGhostForces in two halves: start once the forces on
     //                         the other ranks' ghosts are complete (the contact rows that
     //                         have such ghosts as partners, firstRemoteGhost on), finish
     //                         after the remaining rows, so the messages travel meanwhile.
-    // The defaults do it in the blocking order, as a serial run needs.
-    virtual bool voteAndUpdateGhosts(ParticleStore& p, bool want) {
-        if (anyRank(want)) return true;
-        updateGhosts(p);
-        return false;
-    }
+    // The defaults of the force return do it in the blocking order, as a serial run needs.
+    virtual bool voteAndUpdateGhosts(ParticleStore& p, bool want) = 0;
     virtual void startReverseGhostForces(ParticleStore&) {}
     virtual void finishReverseGhostForces(ParticleStore& p) { reverseGhostForces(p); }
     // Index of the first ghost owned by another rank (p.size() if there is none): the
@@ -152,7 +148,10 @@ public:
     void keepOwned(ParticleStore&, const Domain&, RowHistory&, RowHistory&) override {}
     void migrate(ParticleStore&, const Domain&, RowHistory&, RowHistory&, const AttachedArrays&) override {}
     void makeGhosts(ParticleStore& p, const Domain& d, double cutoff) override { d.makeGhosts(p, cutoff); }
-    void updateGhosts(ParticleStore& p) override { p.updateGhosts(); }
+    bool voteAndUpdateGhosts(ParticleStore& p, bool want) override {
+        if (!want) p.updateGhosts();
+        return want;
+    }
     void reverseGhostForces(ParticleStore& p) override { p.reverseGhostForces(); }
     void reverseGhostVectors(ParticleStore&, const AttachedArrays&) override {}
     bool anyRank(bool x) override { return x; }

@@ -77,8 +77,7 @@ void exchange(const std::vector<double>& out, int to, std::vector<double>& in, i
 }  // namespace
 
 struct MpiDecomposition::Requests {
-    MPI_Request fwd[5];  // the ghost update (4) and the vote
-    MPI_Request rev[4];
+    MPI_Request rev[4];  // the force return's, alive between start and finish
 };
 
 MpiDecomposition::MpiDecomposition(int slabAxis) : slabAxis_(slabAxis), requests_(std::make_unique<Requests>()) {
@@ -269,12 +268,15 @@ void MpiDecomposition::makeGhosts(ParticleStore& p, const Domain& d, double cuto
     ++stats_.rebuilds;
 }
 
-// Both faces at once (non-blocking): one synchronisation per exchange instead of two.
-// Messages are told apart by the face they cross (tag), which matters when both faces
-// lead to the same rank (two slabs across a periodic seam).
-int MpiDecomposition::postGhostUpdate(ParticleStore& p) {
-    MPI_Request* req = requests_->fwd;
+// Both faces at once (non-blocking), messages told apart by the face they cross (tag),
+// which matters when both faces lead to the same rank (two slabs across a periodic seam).
+// The vote travels beside them (a non-blocking all-reduce), so the step waits once for
+// both. On a rebuild the update's messages are received and dropped: the same on every
+// rank, as the vote is.
+bool MpiDecomposition::voteAndUpdateGhosts(ParticleStore& p, bool want) {
+    const Timer timer(stats_.stepSeconds, stats_.stepCpuSeconds, exchangeCpu_);
     p.updateGhosts();  // images first: they are sent too
+    MPI_Request req[5];
     int nr = 0;
     for (int side = 0; side < 2; ++side) {
         // What crosses face 1 - side of the neighbour there arrives from it.
@@ -300,10 +302,10 @@ int MpiDecomposition::postGhostUpdate(ParticleStore& p) {
             stats_.forwardBytes += out.size() * sizeof(double);
         }
     }
-    return nr;
-}
-
-void MpiDecomposition::unpackGhostUpdate(ParticleStore& p) {
+    int v = want ? 1 : 0, r = 0;
+    MPI_Iallreduce(&v, &r, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD, &req[nr++]);
+    MPI_Waitall(nr, req, MPI_STATUSES_IGNORE);
+    if (r != 0) return true;
     for (int side = 0; side < 2; ++side)
         for (int g = 0; g < recvCount_[side]; ++g) {
             const double* q = fwdIn_[side].data() + g * forwardDoubles;
@@ -313,27 +315,6 @@ void MpiDecomposition::unpackGhostUpdate(ParticleStore& p) {
             p.omega[k] = Vec3(q[6], q[7], q[8]);
         }
     ++stats_.forwardExchanges;
-}
-
-void MpiDecomposition::updateGhosts(ParticleStore& p) {
-    const Timer timer(stats_.stepSeconds, stats_.stepCpuSeconds, exchangeCpu_);
-    const int nr = postGhostUpdate(p);
-    MPI_Waitall(nr, requests_->fwd, MPI_STATUSES_IGNORE);
-    unpackGhostUpdate(p);
-}
-
-// The vote travels beside the ghost update (a non-blocking all-reduce), so the step waits
-// once for both. On a rebuild the update's messages are received and dropped: the same on
-// every rank, as the vote is.
-bool MpiDecomposition::voteAndUpdateGhosts(ParticleStore& p, bool want) {
-    const Timer timer(stats_.stepSeconds, stats_.stepCpuSeconds, exchangeCpu_);
-    MPI_Request* req = requests_->fwd;
-    const int nr = postGhostUpdate(p);
-    int v = want ? 1 : 0, r = 0;
-    MPI_Iallreduce(&v, &r, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD, &req[nr]);
-    MPI_Waitall(nr + 1, req, MPI_STATUSES_IGNORE);
-    if (r != 0) return true;
-    unpackGhostUpdate(p);
     return false;
 }
 

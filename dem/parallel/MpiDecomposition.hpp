@@ -24,7 +24,6 @@ public:
     void migrate(ParticleStore& p, const Domain& d, RowHistory& pairs, RowHistory& walls,
                  const AttachedArrays& attached) override;
     void makeGhosts(ParticleStore& p, const Domain& d, double cutoff) override;
-    void updateGhosts(ParticleStore& p) override;
     void reverseGhostForces(ParticleStore& p) override;
     bool voteAndUpdateGhosts(ParticleStore& p, bool want) override;
     void startReverseGhostForces(ParticleStore& p) override;
@@ -46,9 +45,6 @@ public:
 
 private:
     void configure(const Domain& d, double minWidth = 0);
-    // The ghost update's messages: posts them into requests_->fwd, returns how many (<= 4).
-    int postGhostUpdate(ParticleStore& p);
-    void unpackGhostUpdate(ParticleStore& p);
     void startReturn(ParticleStore& p);   // the force return's two halves (untimed)
     void finishReturn(ParticleStore& p);
     std::vector<double> cuts_;   // given interior cuts (empty: equal widths)

@@ -27,6 +27,7 @@
 #include <memory>
 #include <random>
 #include <set>
+#include <vector>
 
 using namespace dem;
 
@@ -150,6 +151,23 @@ bool idsConserved(Simulation& sim, const std::set<Id>& expected, long& count) {
     return ids == expected && static_cast<long>(expected.size()) == all.particles.nLocal();
 }
 
+// Advances `steps` steps: the serial references first, then the distributed run, whose ids
+// must be the expected set and whose particle count must be n at every step.
+void advanceCheckingIds(const std::vector<Simulation*>& references, Simulation& par, const std::set<Id>& expected,
+                        long n, int steps) {
+    bool idsOk = true;
+    long badCount = 0;
+    for (int s = 0; s < steps; ++s) {
+        for (Simulation* r : references) r->advance();
+        par.advance();
+        long count = 0;
+        idsOk &= idsConserved(par, expected, count);
+        if (count != n) ++badCount;
+    }
+    EXPECT_TRUE(idsOk) << "ids changed (lost, duplicated) during the run";
+    EXPECT_EQ(badCount, 0) << "steps at which the particle count differed from " << n;
+}
+
 long contactsWithHistory(const Simulation& s);
 
 struct Statistics {
@@ -239,17 +257,8 @@ TEST_P(Decomposed, ShortRunMatchesSerialTrajectories) {
     const double L = start.domain.length().maxCoeff();
     const double v0 = maxSpeed(start.particles);
     const int steps = 400;
-    bool idsOk = true;
-    long badCount = 0;
     const long builds0 = serial.neighbours.builds;
-    for (int s = 0; s < steps; ++s) {
-        serial.advance();
-        peer.advance();
-        par.advance();
-        long count = 0;
-        idsOk &= idsConserved(par, expected, count);
-        if (count != n) ++badCount;
-    }
+    advanceCheckingIds({&serial, &peer}, par, expected, n, steps);
     Simulation all;
     const bool root = gatherSimulation(par, all);
     const double migrated = dec->sumOverRanks(static_cast<double>(dec->stats().migrateBytes));
@@ -299,8 +308,6 @@ TEST_P(Decomposed, ShortRunMatchesSerialTrajectories) {
         EXPECT_LT(d.velocity / v0, 1e-10);
         EXPECT_GT(contactsAtStart, 200) << "the scene must have frictional contacts with history";
     }
-    EXPECT_TRUE(idsOk) << "ids changed (lost, duplicated) during the run";
-    EXPECT_EQ(badCount, 0) << "steps at which the particle count differed from " << n;
     EXPECT_GE(serial.neighbours.builds - builds0, 3) << "the run must migrate (rebuild) several times";
 }
 
@@ -314,7 +321,8 @@ TEST_P(Decomposed, ShortRunMatchesSerialTrajectories) {
 // 12 members: with 6 members kicked by 1e-15 m (the round-off size) the members stayed
 // correlated over the 1e4 steps and their spread depended on the code's layout (sd of the
 // mean height 3.3e-6 m, then 1.1e-6 m after a behaviour-neutral refactor), so np 4 sat at
-// 3.6-4.0 sd; with this ensemble sd = 2.3e-6 m and np 2 / np 4 deviate 0.1 / 1.3 sd.
+// 3.6-4.0 sd; with this ensemble, over two layouts of this file, sd = 2.3e-6 / 4.1e-6 m and
+// np 2 and np 4 deviate at most 1.3 sd.
 TEST_P(Decomposed, LongRunSameStatistics) {
     const Case c = GetParam();
     if (c.scene != Scene::box || c.axis != 1 || session->size() == 1)
@@ -489,15 +497,7 @@ TEST_P(Decomposed, GivenCutsMatchSerialTrajectories) {
     std::set<Id> expected(start.particles.id.begin(), start.particles.id.begin() + n);
     const double L = start.domain.length().maxCoeff();
     const double v0 = maxSpeed(start.particles);
-    bool idsOk = true;
-    long badCount = 0;
-    for (int s = 0; s < 400; ++s) {
-        serial.advance();
-        par.advance();
-        long count = 0;
-        idsOk &= idsConserved(par, expected, count);
-        if (count != n) ++badCount;
-    }
+    advanceCheckingIds({&serial}, par, expected, n, 400);
     Simulation all;
     const bool root = gatherSimulation(par, all);
     const double migrated = dec->sumOverRanks(static_cast<double>(dec->stats().migrateBytes));
@@ -510,8 +510,6 @@ TEST_P(Decomposed, GivenCutsMatchSerialTrajectories) {
         EXPECT_LT(d.velocity / v0, 1e-10);
         EXPECT_GT(migrated, 0) << "particles must migrate between ranks";
     }
-    EXPECT_TRUE(idsOk) << "ids changed (lost, duplicated) during the run";
-    EXPECT_EQ(badCount, 0) << "steps at which the particle count differed from " << n;
 }
 
 // Migration is neighbour-only: a particle moved past the adjacent slab between two

@@ -162,10 +162,13 @@ def plot(series, P, out):
     styles = {"oneWay": "-", "fourWay": "--", "noContacts": ":"}
     names = {"oneWay": "frozen flow + contacts", "noContacts": "frozen flow, no contacts", "fourWay": "fourWay"}
     w, h = 1e6 * P["width"], 1e6 * P["height"]
+    # one colour per volume fraction, one line style per mode (frozen and four-way side by side)
+    phis = sorted({round(phi, 4) for _, phi in series})
     for (mode, phi), (m, d) in sorted(series.items()):
         t = [r[0] for r in m]
         label = "%s, phi %.3f" % (names.get(mode, mode), phi)
-        line, = ax[0].plot(t, [r[1] for r in m], styles.get(mode, "-"), label=label)
+        line, = ax[0].plot(t, [r[1] for r in m], styles.get(mode, "-"), label=label,
+                           color="C%d" % phis.index(round(phi, 4)))
         ax[0].fill_between(t, [r[2] for r in m], [r[3] for r in m], color=line.get_color(), alpha=0.12)
         ax[1].plot(t, [r[4] for r in m], styles.get(mode, "-"), color=line.get_color(), label=label)
         # the cross-section at the last write

@@ -259,6 +259,19 @@ if(TARGET deanFoam)
                    ${PROJECT_SOURCE_DIR}/tools/liftDns/data/rect2Re6.66_aH0.146_H32.block ${_flow_work}/liftCoupled)
   set_tests_properties(coupling.liftCoupled PROPERTIES LABELS verification
                        ENVIRONMENT "${_flow_env}" PASS_REGULAR_EXPRESSION "coupled lift: .*: PASS")
+  # the return flow of a settling suspension in a closed box (zero total volume flux): ddtAlpha
+  # solidFlux within 5 % (the kernel's spread into the wall cells), off none (displacementFlow.py)
+  add_test(NAME coupling.displacementFlow
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/displacementFlow.py ${_flow_work}/displacementFlow)
+  set_tests_properties(coupling.displacementFlow PROPERTIES LABELS verification
+                       ENVIRONMENT "${_flow_env}" PASS_REGULAR_EXPRESSION "displacement flow .*: PASS")
+  # four-way coupling in the spiral section (foamCases/denseSpiral, phi 0.005): the secondary
+  # flow within 5 % of the Dean RMS with streamwiseAverage on, above 1 x without it; alpha one
+  # value along the flow; volume to 1e-12; np 2 = serial to 1e-9 (fourWayDean.py says why)
+  add_test(NAME coupling.fourWayDean
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/fourWayDean.py ${_flow_work}/fourWayDean)
+  set_tests_properties(coupling.fourWayDean PROPERTIES LABELS verification PROCESSORS 2
+                       ENVIRONMENT "${_flow_env}" PASS_REGULAR_EXPRESSION "four-way Dean flow .*: PASS")
   # coupling/deanFoam/CellTets.H (cached tets for locate and cellPoint sampling) against
   # polyMesh::pointInCell, cellPointWeight and interpolationCellPoint on a warped mesh
   # (testCellTets.C: same decisions exactly, weights and values to 1e-12), and on the same

@@ -24,6 +24,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <set>
 #include <sstream>
 #include <type_traits>
@@ -148,6 +149,12 @@ ParticleCoupling::ParticleCoupling
     mass_
     (
         IOobject("massSourceCoupling", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+        mesh,
+        dimensionedScalar("zero", dimless/dimTime, 0)
+    ),
+    divJ_
+    (
+        IOobject("divSolidFlux", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
         mesh,
         dimensionedScalar("zero", dimless/dimTime, 0)
     ),
@@ -422,6 +429,11 @@ ParticleCoupling::ParticleCoupling
         dtau_ = T/nSmooth_;
     }
 
+    if (streamwiseAverage_)
+    {
+        setUpStreamwiseAverage(demProps);
+    }
+
     alpha_.oldTime();
     if (case_.control.writeVtk && Pstream::master())
     {
@@ -443,7 +455,7 @@ ParticleCoupling::ParticleCoupling
         << ", Saffman-Mei lift " << (opt_.saffmanMei ? "on" : "off")
         << ", inertial lift " << dem::fluid::inertialLiftModelName(opt_.inertialLift.settings.model)
         << ", model " << (modelA_ ? "A" : "B") << " (Zhou et al. 2010)"
-        << ", ddtAlpha " << (ddtAlpha_ ? "on" : "off")
+        << ", ddtAlpha " << (ddtAlpha_ ? "on" : solidFlux_ ? "solidFlux (div of the particles' smoothed volume flux)" : "off")
         << ", drag coupling " << (semiImplicit_ ? "semi-implicit" : "explicit")
         << ", interpolation " << interpolation_
         << (alphaAtCell_ ? " (alpha at the particle's cell)" : "")
@@ -476,12 +488,18 @@ ParticleCoupling::ParticleCoupling
     if (bandwidth_ > 0)
     {
         Info<< "diffusion, bandwidth " << bandwidth_ << " m, pseudo-time b^2/4 in "
-            << nSmooth_ << " explicit steps" << nl;
+            << nSmooth_ << " explicit steps";
     }
     else
     {
-        Info<< "none (particle volume in its cell)" << nl;
+        Info<< "none (particle volume in its cell)";
     }
+    if (streamwiseAverage_)
+    {
+        Info<< "; then averaged along the flow over " << lineVolume_.size() << " lines of "
+            << returnReduce(mesh.nCells(), sumOp<label>())/lineVolume_.size() << " cells";
+    }
+    Info<< nl;
     for (const auto& line : case_.summary)
     {
         Info<< "    " << line.c_str() << nl;
@@ -698,7 +716,7 @@ void ParticleCoupling::read(const dictionary& coupling, const fileName&)
         "ddtAlpha", "semiImplicit", "interpolation", "kernel", "diffusionCoeffs",
         "particlesFrozen", "sampleKernel", "pressureGradientForce", "alphaSampling",
         "suspensionViscosity", "kriegerDoughertyCoeffs", "stresslet", "forceDiscretisation", "ddtCorrWeight",
-        "viscousForce", "contacts",
+        "viscousForce", "contacts", "streamwiseAverage",
         // read by the DemCase reader (setUpInertialLift)
         "inertialLift", "coefficientTableCoeffs", "coefficientMapCoeffs"
     });
@@ -748,7 +766,11 @@ void ParticleCoupling::read(const dictionary& coupling, const fileName&)
             << " (model A needs the particles' pressure-gradient force; use B)"
             << exit(FatalIOError);
     }
-    ddtAlpha_ = onOff(d, "ddtAlpha");
+    {
+        const word w = choice(d, "ddtAlpha", wordList({"on", "off", "yes", "no", "solidFlux"}));
+        solidFlux_ = w == "solidFlux";
+        ddtAlpha_ = w == "on" || w == "yes";
+    }
     readForceDiscretisation(d);
     semiImplicit_ = onOff(d, "semiImplicit");
     // Optional, off unless stated: the viscous part of the undisturbed-flow force, the
@@ -842,6 +864,13 @@ void ParticleCoupling::read(const dictionary& coupling, const fileName&)
     }
 
     stresslet_ = d.found("stresslet") && onOff(d, "stresslet");
+    streamwiseAverage_ = d.found("streamwiseAverage") && onOff(d, "streamwiseAverage");
+    if (streamwiseAverage_ && stresslet_)
+    {
+        FatalIOErrorInFunction(d)
+            << "streamwiseAverage on is not allowed with stresslet on (the particle stress is"
+            << " not averaged along the flow): switch one off" << exit(FatalIOError);
+    }
     if (stresslet_ && suspensionViscosity_)
     {
         // Krieger-Dougherty's mu_r already holds Einstein's 2.5 phi (its dilute slope) and
@@ -1643,7 +1672,13 @@ void ParticleCoupling::evolve(const vectorField& meanPressureForce)
     // A frozen bed's volume fraction and drag coefficients do not change:
     // deposited and smoothed once (the kernel is most of the exchange cost).
     const bool fixedBed = frozen_ && staticDone_;
-    if (!fixedBed)
+    // oneWay with a drag law that does not use alpha (Schiller-Naumann): nothing in the step
+    // reads alpha (the fluid is frozen, the lift and pressure forces do not take it), so it is
+    // deposited for the written fields only; the kernel was 85 % of a denseSpiral step.
+    const bool alphaIdle =
+        mode_ == Mode::oneWay && opt_.drag == dem::fluid::DragModel::schillerNaumann
+     && !mesh_.time().writeTime();
+    if (!fixedBed && !alphaIdle)
     {
         keepInSlabs();
         if (!cellsCurrent_)
@@ -1678,8 +1713,44 @@ void ParticleCoupling::depositVolume()
         s[c] += 4.0/3.0*constant::mathematical::pi*pow3(P.radius[i])/V[c];
     }
     smooth(solid);
+    if (solidFlux_ && !frozen_)   // a frozen bed does not move: div J stays 0
+    {
+        // d(alpha)/dt = -d(alpha_s)/dt = div J, J = K * sum V_p v_p (the particles' continuity
+        // through the same kernel as alpha). div J replaces the change of the deposits, which is
+        // zero while a particle stays in its cell and a whole cell's worth when it crosses a face.
+        volVectorField J
+        (
+            IOobject("solidFlux", mesh_.time().timeName(), mesh_),
+            mesh_,
+            dimensionedVector("zero", dimVelocity, Zero),
+            couplingPatchTypes(mesh_)
+        );
+        vectorField& j = J.primitiveFieldRef();
+        for (label i = 0; i < P.nLocal(); ++i)
+        {
+            dem::Mat3 R;
+            wrapped(i, R);
+            const dem::Vec3 v = R*P.velocity[i];
+            j[cell_[i]] += 4.0/3.0*constant::mathematical::pi*pow3(P.radius[i])/V[cell_[i]]
+                          *vector(v.x(), v.y(), v.z());
+        }
+        smooth(J);
+        surfaceScalarField phiJ(fvc::interpolate(J) & mesh_.Sf());
+        // No particle volume crosses a wall (the DEM's walls hold the particles): only
+        // coupled (cyclic, processor) faces carry J, so sum V div J = 0 (to round-off) and the
+        // closed domain's pressure equation stays compatible.
+        forAll(phiJ.boundaryField(), patchi)
+        {
+            if (!phiJ.boundaryField()[patchi].coupled())
+            {
+                phiJ.boundaryFieldRef()[patchi] = 0;
+            }
+        }
+        divJ_.primitiveFieldRef() = fvc::div(phiJ)().primitiveField();
+    }
     alpha_.primitiveFieldRef() = 1 - solid.primitiveField();
     alpha_.correctBoundaryConditions();
+    alphaTime_ = mesh_.time().value();
     const scalar aMin = gMin(alpha_.primitiveField());
     if (!(aMin > 0))
     {
@@ -1727,7 +1798,15 @@ void ParticleCoupling::depositMomentum(bool keepK)
         K_.primitiveFieldRef() = 0;
     }
     S_.primitiveFieldRef() = Zero;
-    if (mode_ != Mode::oneWay)
+    if (mode_ == Mode::oneWay)
+    {
+        // No exchange: the fields stay zero (smoothing them would cost two kernels a step).
+        S_.correctBoundaryConditions();
+        K_.correctBoundaryConditions();
+        tExchange_ += secondsSince(t0);
+        return;
+    }
+    // The particles' reaction on the fluid (twoWay, fourWay).
     {
         const scalarField& V = mesh_.V().field();
         scalarField& K = K_.primitiveFieldRef();
@@ -1826,11 +1905,7 @@ template<class Type>
 void ParticleCoupling::smooth(GeometricField<Type, fvPatchField, volMesh>& f) const
 {
     f.correctBoundaryConditions();
-    if (!(bandwidth_ > 0))
-    {
-        return;
-    }
-    for (label k = 0; k < nSmooth_; ++k)
+    for (label k = 0; bandwidth_ > 0 && k < nSmooth_; ++k)
     {
         // Explicit step of the Gauss Laplacian as face fluxes, summed per cell
         // (fvc::surfaceIntegrate): each internal face's flux leaves one cell
@@ -1899,6 +1974,134 @@ void ParticleCoupling::smooth(GeometricField<Type, fvPatchField, volMesh>& f) co
         f.primitiveFieldRef() += dtau_*fvc::surfaceIntegrate(tflux())().primitiveField();
         f.correctBoundaryConditions();
     }
+    if (streamwiseAverage_)
+    {
+        averageAlongFlow(f);
+    }
+}
+
+
+void ParticleCoupling::setUpStreamwiseAverage(const dictionary& demProps)
+{
+    const dem::Domain& D = sim_.domain;
+    int axis = -1;
+    int nPeriodic = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+        if (D.periodic[k])
+        {
+            axis = k;
+            ++nPeriodic;
+        }
+    }
+    if (!D.rotational && nPeriodic != 1)
+    {
+        FatalIOErrorInFunction(demProps)
+            << "coupling." << modeName(mode_) << "Coeffs.streamwiseAverage on needs a domain"
+            << " periodic along the flow: domain.rotational, or exactly one periodic axis (this"
+            << " domain has " << nPeriodic << ")" << exit(FatalIOError);
+    }
+    // Each cell's cross-section coordinates (r and z about the sector's axis, or the two
+    // non-periodic coordinates), rounded to 1e-6 of the smallest cell's size: the cells of a
+    // line in a mesh swept along the flow agree to round-off.
+    const vectorField& C = mesh_.C().primitiveField();
+    const scalar tol = 1e-6*Foam::cbrt(gMin(mesh_.V().field()));
+    const label n = mesh_.nCells();
+    List<Pair<scalar>> key(n);
+    toLocal_.setSize(n, tensor::I);
+    forAll(C, c)
+    {
+        if (D.rotational)
+        {
+            const scalar dx = C[c].x() - D.axisPoint.x(), dy = C[c].y() - D.axisPoint.y();
+            const scalar r = std::hypot(dx, dy);
+            const vector er(dx/r, dy/r, 0);
+            const vector et(-er.y(), er.x(), 0);
+            toLocal_[c] = tensor(er, et, vector(0, 0, 1));
+            key[c] = Pair<scalar>(std::round(r/tol), std::round(C[c].z()/tol));
+        }
+        else
+        {
+            const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+            key[c] = Pair<scalar>(std::round(C[c][a]/tol), std::round(C[c][b]/tol));
+        }
+    }
+    // The lines over all processors: every processor's keys, one sorted list everywhere.
+    std::map<std::pair<scalar, scalar>, label> lines;
+    {
+        List<List<Pair<scalar>>> all(Pstream::nProcs());
+        std::map<std::pair<scalar, scalar>, label> mine;
+        forAll(key, c)
+        {
+            mine[std::make_pair(key[c].first(), key[c].second())] = 0;
+        }
+        List<Pair<scalar>>& own = all[Pstream::myProcNo()];
+        own.setSize(label(mine.size()));
+        label i = 0;
+        for (const auto& kv : mine)
+        {
+            own[i++] = Pair<scalar>(kv.first.first, kv.first.second);
+        }
+        Pstream::gatherList(all);
+        Pstream::scatterList(all);
+        for (const auto& l : all)
+        {
+            for (const auto& k : l)
+            {
+                lines[std::make_pair(k.first(), k.second())] = 0;
+            }
+        }
+        label j = 0;
+        for (auto& kv : lines)
+        {
+            kv.second = j++;
+        }
+    }
+    const label nLines = label(lines.size());
+    lineOf_.setSize(n);
+    lineVolume_.setSize(nLines, 0);
+    labelList count(nLines, 0);
+    const scalarField& V = mesh_.V().field();
+    forAll(key, c)
+    {
+        lineOf_[c] = lines.at(std::make_pair(key[c].first(), key[c].second()));
+        lineVolume_[lineOf_[c]] += V[c];
+        ++count[lineOf_[c]];
+    }
+    Pstream::listCombineGather(lineVolume_, plusEqOp<scalar>());
+    Pstream::listCombineScatter(lineVolume_);
+    Pstream::listCombineGather(count, plusEqOp<label>());
+    Pstream::listCombineScatter(count);
+    // A mesh not swept along the flow has lines of unequal length (or one line per cell):
+    // its "average along the flow" would not be one.
+    if (gMin(count) != gMax(count) || gMax(count) < 2)
+    {
+        FatalIOErrorInFunction(demProps)
+            << "coupling." << modeName(mode_) << "Coeffs.streamwiseAverage on needs a mesh swept"
+            << " along the flow with at least two cells along it (every cross-section position"
+            << " the same number): the lines of cells here hold " << gMin(count) << " to "
+            << gMax(count) << " cells" << exit(FatalIOError);
+    }
+}
+
+
+template<class Type>
+void ParticleCoupling::averageAlongFlow(GeometricField<Type, fvPatchField, volMesh>& f) const
+{
+    Field<Type>& v = f.primitiveFieldRef();
+    const scalarField& V = mesh_.V().field();
+    Field<Type> sum(lineVolume_.size(), Zero);
+    forAll(v, c)
+    {
+        sum[lineOf_[c]] += V[c]*transform(toLocal_[c], v[c]);
+    }
+    Pstream::listCombineGather(sum, plusEqOp<Type>());
+    Pstream::listCombineScatter(sum);
+    forAll(v, c)
+    {
+        v[c] = transform(toLocal_[c].T(), sum[lineOf_[c]]/lineVolume_[lineOf_[c]]);
+    }
+    f.correctBoundaryConditions();
 }
 
 
@@ -1968,7 +2171,12 @@ void ParticleCoupling::printStats(Ostream& os) const
         << ", mean v_p = " << vMean
         << ", nearest-cell fallbacks " << nNearest
         << ", changed processor across a seam " << nSeamArrivals
-        << ", across a processor cut " << nCutArrivals << endl;
+        << ", across a processor cut " << nCutArrivals
+        << (alphaTime_ < mesh_.time().value() - 0.5*mesh_.time().deltaTValue()
+            ? ", alpha (and its sums) of t = " + std::string(Foam::name(alphaTime_))
+              + " (oneWay: deposited at write times)"
+            : std::string()).c_str()
+        << endl;
 }
 
 

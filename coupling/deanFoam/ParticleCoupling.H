@@ -30,8 +30,17 @@
                       -eps grad p and the particles the pressure-gradient force;
                       B: the fluid feels -grad p and takes back every fluid
                       force on the particles, the pressure-gradient force too.
-      ddtAlpha        on | off: d(eps)/dt in continuity and eps in ddt(eps U)
-                      (off: eps ddt(U) and no d(eps)/dt, a known stabiliser).
+      ddtAlpha        on | off | solidFlux: d(eps)/dt in continuity and eps in
+                      ddt(eps U) (off: eps ddt(U) and no d(eps)/dt, a known
+                      stabiliser). solidFlux (particle modes): d(eps)/dt from
+                      the particles' own continuity, d(eps)/dt = div J with J
+                      the kernel-smoothed volume flux sum V_p v_p (as alpha is
+                      the smoothed sum V_p), and d(eps U)/dt written
+                      eps dU/dt + U div J: the same term without the jump of
+                      a deposit that moves by a cell when its particle crosses
+                      a face (the kick of docs/coupling.md "Hindered
+                      settling"); J has no flux through walls; 0 for a
+                      frozen bed.
       semiImplicit    on | off: the drag's reaction beta (v_p - u_p) (u_p
                       sampled at the particle at the start of the step) plus,
                       semi-implicit, K (U^n - U^(n+1)) with fvm::Sp(K, U):
@@ -55,6 +64,21 @@
                       the momentum source. Conservative to round-off: the
                       face fluxes of fvc::laplacian cancel pairwise, walls are
                       zero-gradient, cyclic and processor faces are internal.
+      streamwiseAverage on | off (optional, off): after the kernel, alpha
+                      and the exchange fields (K, S, J; the sampled U with
+                      sampleKernel) are averaged over each line of
+                      cells along the flow, i.e. the averaging volume spans
+                      the periodic length (a rotational sector's angle, or the
+                      one periodic axis of a box; the mesh must be swept along
+                      it). For streamwise-developed flow whose particles are
+                      near the cell size: a particle's own kernel-sized alpha
+                      dip, advected through the shear, drives a displacement
+                      flow (alpha-weighted continuity) of order
+                      shear x kernel x (1 - alpha) that it then samples; in the
+                      spiral section that was 7-10 times the Dean flow
+                      (docs/coupling.md, "Four-way coupling in the spiral
+                      section"). Volume is conserved; the stresslet is refused
+                      with it.
       particlesFrozen yes | no (optional, no: a fixed bed for Ergun tests)
       sampleKernel    yes | no (optional, no): the particles sample U
                       averaged with the same kernel (particles larger than
@@ -148,6 +172,9 @@ public:
     //  fraction of the time derivative (pEqn.H); one: unweighted, the earlier form.
     bool ddtCorrAlphaWeighted() const { return ddtCorrAlpha_; }
     bool ddtAlpha() const { return ddtAlpha_; }
+    //- ddtAlpha solidFlux: d(alpha)/dt = div J (UEqn.H, pEqn.H), ddtAlpha() then false.
+    bool solidFluxDdt() const { return solidFlux_; }
+    const volScalarField& solidFluxDivergence() const { return divJ_; }
 
     //- One fluid step of the particles: sample U, grad U, grad p at them,
     //  sub-cycle the DEM over the step, then deposit volume and momentum.
@@ -211,6 +238,7 @@ private:
     bool faceForces_ = false;     // forceDiscretisation face
     bool ddtCorrAlpha_ = true;    // ddtCorrWeight alpha (the default)
     bool ddtAlpha_ = true;
+    bool solidFlux_ = false;      // ddtAlpha solidFlux
     bool semiImplicit_ = true;
     bool viscousForce_ = false;   // viscousForce on: V mu lap U on the particles
     bool contacts_ = false;       // the DEM's contact step runs (fourWay; oneWay with contacts yes)
@@ -223,6 +251,10 @@ private:
     word interpolation_;
     bool alphaAtCell_ = false;    // alphaSampling cell: the drag's alpha is the particle's cell value
     scalar bandwidth_ = 0;
+    bool streamwiseAverage_ = false;  // the kernel extended over the periodic length of the flow
+    labelList lineOf_;            // streamwiseAverage: line (index) of each local cell
+    scalarField lineVolume_;      // the lines' volumes, summed over processors
+    List<tensor> toLocal_;        // per cell: Cartesian -> (e_r, e_theta, e_z) (sector), or I
     label subSteps_ = 1;
     dem::fluid::CoupledStepOptions opt_;
 
@@ -271,12 +303,14 @@ private:
     volScalarField K_;
     volVectorField S_;
     volScalarField mass_;
+    volScalarField divJ_;         // ddtAlpha solidFlux: div of the smoothed particle volume flux [1/s]
     volScalarField nuMix_;        // mixture kinematic viscosity (closure on)
     volSymmTensorField sigmaP_;   // particle stress (stresslet on)
 
     scalar tFluid_ = 0, tDem_ = 0, tLocate_ = 0, tExchange_ = 0;
     label nSteps_ = 0;
     bool staticDone_ = false;     // frozen bed: alpha and K deposited
+    scalar alphaTime_ = -1;       // time of the last deposit of alpha (oneWay: write times only)
 
     void read(const dictionary& dict, const fileName& file);
     //- On the master, of the gathered system: VTK, the checkpoint (unless not asked for) and,
@@ -322,6 +356,14 @@ private:
     void depositMomentum(bool keepK);
     template<class Type>
     void smooth(GeometricField<Type, fvPatchField, volMesh>& f) const;
+    //- streamwiseAverage on: the lines of cells along the flow (equal
+    //  (r, z) about a rotational sector's axis, or equal cross-section
+    //  coordinates of a box periodic along one axis), over all processors.
+    void setUpStreamwiseAverage(const dictionary& demProps);
+    //- Replaces f in every cell by the volume average of its line; vectors
+    //  and tensors in the local (e_r, e_theta, e_z) frame of a sector.
+    template<class Type>
+    void averageAlongFlow(GeometricField<Type, fvPatchField, volMesh>& f) const;
     //- Position mapped into the sector/box of the DEM domain for locating,
     //  and the rotation that maps it (vectors sampled there are rotated back).
     point wrapped(label i, dem::Mat3& R) const;

@@ -9,7 +9,8 @@
 // (the transpose part, zero for constant alpha and div U = 0, is explicit,
 // fvc::div(alpha nu dev2(T(grad U))) as in OpenFOAM's laminar divDevSigma)
 // with phi = alpha_f U_f . S_f the superficial flux; ddtAlpha off writes
-// alpha dU/dt instead of d(alpha U)/dt (and drops d(alpha)/dt in pEqn.H).
+// alpha dU/dt instead of d(alpha U)/dt (and drops d(alpha)/dt in pEqn.H);
+// solidFlux writes alpha dU/dt + U div J, d(alpha)/dt = div J in pEqn.H.
 // The particle force is S - fvm::Sp(K, U): explicit part and implicit
 // coefficient from ParticleCoupling (K = 0 for explicit coupling).
 tmp<fvVectorMatrix> tUEqn;
@@ -74,6 +75,8 @@ else
             (
                 coupling.ddtAlpha()
               ? fvm::ddt(alpha, U)
+              : coupling.solidFluxDdt()
+              ? alpha()*fvm::ddt(U) + fvm::SuSp(coupling.solidFluxDivergence(), U)
               : alpha()*fvm::ddt(U)
             )
           + fvm::div(phi, U)

@@ -50,7 +50,7 @@ if (!coupling.active())
 else
 {
     // Volume-averaged continuity d(alpha)/dt + div(alpha_f U_f . S_f) = 0
-    // (the first term switchable, ddtAlpha). Momentum gives
+    // (the first term switchable, ddtAlpha: on, off, or solidFlux's div J). Momentum gives
     // U = HbyA - rAU (alpha | 1) grad p (model A | B), so the superficial flux is
     // phi = alpha_f phiHbyA - alpha_f (alpha_f | 1) rAU_f snGrad(p) |S_f| and
     // the pressure equation
@@ -118,6 +118,10 @@ else
         if (coupling.ddtAlpha())
         {
             pEqn -= fvc::ddt(alpha);
+        }
+        else if (coupling.solidFluxDdt())
+        {
+            pEqn -= coupling.solidFluxDivergence();
         }
         // Continuity d(alpha)/dt + div(phi) = m (m = 0 but for the
         // manufactured solution, ParticleCoupling::massSource).

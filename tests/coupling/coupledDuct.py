@@ -234,6 +234,12 @@ def bad_input(work):
                     .replace("        centre      (0 0 0);\n        innerRadius $_ri;\n        outerRadius $_ro;\n"
                              "        zBottom     0;\n        zTop        $_h;\n", ""),
          ["coupling.fourWayCoeffs.inertialLift", "exactly one walls entry of type curvedDuct", "demProperties"]),
+        # d(alpha)/dt: on, off or the particles' continuity (solidFlux); the streamwise average
+        # does not carry the particle stress, so the two are refused together
+        (lambda s: re.sub(r"ddtAlpha\s+on;", "ddtAlpha sideways;", s, count=1),
+         ["ddtAlpha 'sideways' is not allowed (one of: on, off, yes, no, solidFlux)", "demProperties"]),
+        (lambda s: s.replace(k, "    streamwiseAverage on;\n    stresslet on;\n" + k, 1),
+         ["streamwiseAverage on is not allowed with stresslet on", "demProperties"]),
         # the energy budget is deanDemRun's; a coupled case asking for it is refused by key
         (lambda s: s.replace("    vtk                 yes;", "    vtk                 yes;\n    energy yes;", 1),
          ["output.energy", "demProperties"]),

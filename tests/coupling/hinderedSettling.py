@@ -68,7 +68,7 @@ value after 20 steps). Over 200 steps (0.4 s) the spheres settle 0.1 d: the micr
 initial random one (contacts are on but hardly ever active at these speeds).
 
 Usage: hinderedSettling.py WORKDIR [--phis 0.1,0.3] [--drags diFelice,ergunWenYu] [--steps 40]
-                           [--bandwidth 4] [--ddt-alpha on|off] [--seed 1]
+                           [--bandwidth 4] [--ddt-alpha on|off|solidFlux] [--seed 1]
        hinderedSettling.py WORKDIR --full      (phi 0.05-0.3, all three laws, longer runs, the
                                                  chart docs/figures/coupling/hindered_settling.png)
 """
@@ -78,7 +78,6 @@ import math
 import os
 import re
 import shutil
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -221,11 +220,7 @@ def run_one(work, phi, drag, steps, seed, exe, env, opts):
     if os.path.exists(d):
         shutil.rmtree(d)
     write_case(d, phi, drag, steps, seed, opts)
-    for cmd, log in (["blockMesh"], "log.blockMesh"), ([exe], "log.deanFoam"):
-        with open(os.path.join(d, log), "w") as f:
-            if subprocess.run(cmd, cwd=d, stdout=f, stderr=subprocess.STDOUT, env=env).returncode != 0:
-                sys.stdout.write(open(os.path.join(d, log)).read()[-2000:])
-                sys.exit("%s failed in %s" % (cmd[0], d))
+    steadycase.mesh_and_run(d, exe, env)
     log = open(os.path.join(d, "log.deanFoam")).read()
     n_part = int(re.search(r"coupling fourWay, (\d+) particles", log).group(1))
     vp = float(re.search(r"sum V_p = (\S+) m\^3", log).group(1))
@@ -257,7 +252,7 @@ def main():
     ap.add_argument("--steps", type=int, default=40)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--bandwidth", type=float, default=4.0, help="kernel bandwidth in diameters")
-    ap.add_argument("--ddt-alpha", default="on", choices=["on", "off"])
+    ap.add_argument("--ddt-alpha", default="on", choices=["on", "off", "solidFlux"])
     ap.add_argument("--full", action="store_true",
                     help="phi 0.05,0.1,0.15,0.2,0.25,0.3, all three laws, 200 steps, the PNG chart")
     ap.add_argument("--png", default=os.path.join(REPO, "docs", "figures", "coupling", "hindered_settling.png"))

@@ -1,8 +1,9 @@
 """Pieces shared by the deanFoam test cases written from Python (ergun.py, vansMms.py,
-hinderedSettling.py, suspensionViscosity.py): the FoamFile header, the controlDict, a periodic cube's blockMesh,
-the second-order Gauss linear schemes (steady or Euler), the steady numerics (GAMG pressure and
-PBiCGStab velocity to the given absolute tolerances, one PIMPLE corrector, relaxation 0.9) and the
-transient ones (PISO, two pressure correctors, no relaxation)."""
+hinderedSettling.py, suspensionViscosity.py, displacementFlow.py): the FoamFile header, the
+controlDict, a periodic cube's blockMesh, the second-order Gauss linear schemes (steady or Euler),
+the steady numerics (GAMG pressure and PBiCGStab velocity to the given absolute tolerances, one
+PIMPLE corrector, relaxation 0.9) and the transient ones (PISO, two pressure correctors, no
+relaxation); mesh_and_run meshes and runs a written case."""
 
 
 def header(cls, obj):
@@ -74,3 +75,15 @@ PIMPLE
     nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0;
 }
 """ % (p_tol, u_tol)
+
+
+def mesh_and_run(d, exe, env):
+    """blockMesh, then EXE (deanFoam) in case D, logs in D/log.*; exits with the log's tail on failure."""
+    import os
+    import subprocess
+    import sys
+    for cmd, log in (["blockMesh"], "log.blockMesh"), ([exe], "log.deanFoam"):
+        with open(os.path.join(d, log), "w") as f:
+            if subprocess.run(cmd, cwd=d, stdout=f, stderr=subprocess.STDOUT, env=env).returncode != 0:
+                sys.stdout.write(open(os.path.join(d, log)).read()[-2000:])
+                sys.exit("%s failed in %s" % (cmd[0], d))

@@ -1672,12 +1672,14 @@ void ParticleCoupling::evolve(const vectorField& meanPressureForce)
     // A frozen bed's volume fraction and drag coefficients do not change:
     // deposited and smoothed once (the kernel is most of the exchange cost).
     const bool fixedBed = frozen_ && staticDone_;
-    // oneWay with a drag law that does not use alpha (Schiller-Naumann): nothing in the step
-    // reads alpha (the fluid is frozen, the lift and pressure forces do not take it), so it is
-    // deposited for the written fields only; the kernel was 85 % of a denseSpiral step.
+    // oneWay with a drag law that does not use alpha (Schiller-Naumann) and the pressure-gradient
+    // force on (off divides the drag by alpha, CoupledStep.hpp): nothing in the step reads alpha
+    // (the fluid is frozen, the lift and pressure forces do not take it), so it is deposited for
+    // the written fields only (steadyTolerance, whose writeNow would come between deposits, is
+    // refused with oneWay); the kernel was 85 % of a denseSpiral step.
     const bool alphaIdle =
         mode_ == Mode::oneWay && opt_.drag == dem::fluid::DragModel::schillerNaumann
-     && !mesh_.time().writeTime();
+     && opt_.pressureGradient && !mesh_.time().writeTime();
     if (!fixedBed && !alphaIdle)
     {
         keepInSlabs();
@@ -2172,7 +2174,7 @@ void ParticleCoupling::printStats(Ostream& os) const
         << ", nearest-cell fallbacks " << nNearest
         << ", changed processor across a seam " << nSeamArrivals
         << ", across a processor cut " << nCutArrivals
-        << (alphaTime_ < mesh_.time().value() - 0.5*mesh_.time().deltaTValue()
+        << (mode_ == Mode::oneWay && alphaTime_ < mesh_.time().value() - 0.5*mesh_.time().deltaTValue()
             ? ", alpha (and its sums) of t = " + std::string(Foam::name(alphaTime_))
               + " (oneWay: deposited at write times)"
             : std::string()).c_str()

@@ -78,6 +78,15 @@ Info<< endl;
 // The CFD-DEM coupling (ParticleCoupling.H): off, and the equations above
 // unchanged, when the case has no constant/demProperties.
 Foam::deanDem::ParticleCoupling coupling(mesh, U, p, nu, driving.targetVelocity());
+// oneWay solves no fluid: max|dU| is 0 from the first step, so a steady criterion would stop the
+// run after steadyWindow steps (and write alpha between its deposits, ParticleCoupling::evolve).
+if (coupling.active() && !coupling.solveFluid() && steadyTolerance > 0)
+{
+    FatalIOErrorInFunction(deanFoamProperties)
+        << "steadyTolerance = " << steadyTolerance << " is not allowed with coupling mode oneWay"
+        << " (the fluid is frozen, nothing converges): set steadyTolerance 0 (run to endTime)"
+        << exit(FatalIOError);
+}
 // A restart reads phi as written, already superficial.
 const bool phiRead =
     IOobject("phi", runTime.timeName(), mesh).typeHeaderOk<surfaceScalarField>(true);

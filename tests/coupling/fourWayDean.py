@@ -22,6 +22,12 @@ here. Asserted:
     direction (to 1e-12: one average per line, written to 12 digits), and the particle volume is
     conserved (sum (1 - alpha) V = sum V_p to 1e-12 relative, coupling.conservation's bound:
     the average is volume-weighted) at every step;
+  - the exchange's force density is averaged in the local (e_r, e_theta, e_z) frame: with
+    explicit coupling (semiImplicit off, so the written fParticles holds no K U term), phi 0.005,
+    50 steps, its local components are one value along each line to 1e-8 of max |S| (measured
+    1.0e-10: 12 written digits), where an average of the Cartesian components would leave the
+    local ones varying by S_theta x the sector's half-angle (the written field's Cartesian
+    components vary by 3.2e-2 of max |S| along the lines, printed);
   - phi = 0.05 (255 cells), interpolation cell, 50 steps: np 2 (angular slabs, the lines split
     between the processors) gives the serial run's min alpha and mean particle velocity at every
     step to 1e-10 relative (coupledDuct's np 2 = serial bound; measured 2026-12-22: 1.2e-11 in
@@ -178,6 +184,22 @@ def main():
     for t, d, _ in crow:
         print("  control (streamwiseAverage off), t = %g s: secondary change RMS %.3f of the Dean RMS" % (t, d))
     ok &= cworst > CONTROL_MIN
+
+    expl = prepare(c, work, "explicit", 0.005, 0.0025, 0.0025, {"semiImplicit": "off"})
+    st = os.path.join(c, "steady")
+    C = ff.cell_centres(st, ff.latest_time(st))
+    S = ff.read_field(os.path.join(expl, ff.time_dirs(expl)[-1], "fParticles"))
+    r = np.hypot(C[:, 0], C[:, 1])
+    er = np.stack([C[:, 0] / r, C[:, 1] / r], axis=1)
+    local = (S[:, 0] * er[:, 0] + S[:, 1] * er[:, 1], -S[:, 0] * er[:, 1] + S[:, 1] * er[:, 0], S[:, 2])
+    key = np.round(r, 9) * 1e3 + np.round(C[:, 2], 9)
+    lines = [key == k for k in np.unique(key)]
+    smax = np.abs(S).max()
+    loc_spread = max(max(np.ptp(v[m]) for m in lines) for v in local) / smax
+    cart_spread = max(max(np.ptp(v[m]) for m in lines) for v in (S[:, 0], S[:, 1])) / smax
+    print("  explicit, t = 0.0025 s: the force density's local components along a line vary by %.2e of"
+          " max |S| (tol 1e-8), its Cartesian ones by %.2e" % (loc_spread, cart_spread))
+    ok &= loc_spread < 1e-8
 
     par = {"interpolation": "cell"}
     s1 = stats(prepare(c, work, "serial", 0.05, 0.0025, 0.0025, par))

@@ -1708,34 +1708,43 @@ void ParticleCoupling::depositVolume()
         dimensionedScalar("zero", dimless, 0),
         couplingPatchTypes(mesh_)
     );
+    // ddtAlpha solidFlux: d(alpha)/dt = -d(alpha_s)/dt = div J, J = K * sum V_p v_p (the
+    // particles' continuity through the same kernel as alpha). div J replaces the change of the
+    // deposits, which is zero while a particle stays in its cell and a whole cell's worth when it
+    // crosses a face. A frozen bed does not move: div J stays 0.
+    const bool flux = solidFlux_ && !frozen_;
+    tmp<volVectorField> tJ;
+    if (flux)
+    {
+        tJ = tmp<volVectorField>
+        (
+            new volVectorField
+            (
+                IOobject("solidFlux", mesh_.time().timeName(), mesh_),
+                mesh_,
+                dimensionedVector("zero", dimVelocity, Zero),
+                couplingPatchTypes(mesh_)
+            )
+        );
+    }
     scalarField& s = solid.primitiveFieldRef();
     for (label i = 0; i < P.nLocal(); ++i)
     {
         const label c = cell_[i];
-        s[c] += 4.0/3.0*constant::mathematical::pi*pow3(P.radius[i])/V[c];
-    }
-    smooth(solid);
-    if (solidFlux_ && !frozen_)   // a frozen bed does not move: div J stays 0
-    {
-        // d(alpha)/dt = -d(alpha_s)/dt = div J, J = K * sum V_p v_p (the particles' continuity
-        // through the same kernel as alpha). div J replaces the change of the deposits, which is
-        // zero while a particle stays in its cell and a whole cell's worth when it crosses a face.
-        volVectorField J
-        (
-            IOobject("solidFlux", mesh_.time().timeName(), mesh_),
-            mesh_,
-            dimensionedVector("zero", dimVelocity, Zero),
-            couplingPatchTypes(mesh_)
-        );
-        vectorField& j = J.primitiveFieldRef();
-        for (label i = 0; i < P.nLocal(); ++i)
+        const scalar vc = 4.0/3.0*constant::mathematical::pi*pow3(P.radius[i])/V[c];
+        s[c] += vc;
+        if (flux)
         {
             dem::Mat3 R;
             wrapped(i, R);
             const dem::Vec3 v = R*P.velocity[i];
-            j[cell_[i]] += 4.0/3.0*constant::mathematical::pi*pow3(P.radius[i])/V[cell_[i]]
-                          *vector(v.x(), v.y(), v.z());
+            tJ.ref().primitiveFieldRef()[c] += vc*vector(v.x(), v.y(), v.z());
         }
+    }
+    smooth(solid);
+    if (flux)
+    {
+        volVectorField& J = tJ.ref();
         smooth(J);
         surfaceScalarField phiJ(fvc::interpolate(J) & mesh_.Sf());
         // No particle volume crosses a wall (the DEM's walls hold the particles): only
@@ -2032,17 +2041,17 @@ void ParticleCoupling::setUpStreamwiseAverage(const dictionary& demProps)
     std::map<std::pair<scalar, scalar>, label> lines;
     {
         List<List<Pair<scalar>>> all(Pstream::nProcs());
-        std::map<std::pair<scalar, scalar>, label> mine;
+        std::set<std::pair<scalar, scalar>> mine;
         forAll(key, c)
         {
-            mine[std::make_pair(key[c].first(), key[c].second())] = 0;
+            mine.insert(std::make_pair(key[c].first(), key[c].second()));
         }
         List<Pair<scalar>>& own = all[Pstream::myProcNo()];
         own.setSize(label(mine.size()));
         label i = 0;
-        for (const auto& kv : mine)
+        for (const auto& k : mine)
         {
-            own[i++] = Pair<scalar>(kv.first.first, kv.first.second);
+            own[i++] = Pair<scalar>(k.first, k.second);
         }
         Pstream::gatherList(all);
         Pstream::scatterList(all);

@@ -74,17 +74,8 @@ boundary
 
 
 def write_case(d, ddt):
-    for sub in ("system", "constant", "0"):
-        os.makedirs(os.path.join(d, sub))
-    w = lambda rel, text: open(os.path.join(d, rel), "w").write(text)
-    w("system/blockMeshDict", block_mesh())
-    w("system/controlDict", steadycase.control_dict(STEPS * DT_FLUID, DT_FLUID, 1))
-    w("system/fvSchemes", steadycase.fv_schemes("Euler"))
-    w("system/fvSolution", steadycase.piso_solution(1e-12, 1e-14))
-    w("constant/transportProperties", header("dictionary", "transportProperties") +
-      "transportModel Newtonian;\nnu %r;\n" % NU)
-    w("constant/deanFoamProperties", header("dictionary", "deanFoamProperties") +
-      "drivingForce { type none; Ubar 1e-3; }\nsteadyTolerance 0;\n")
+    w = steadycase.transient_case(d, block_mesh(), STEPS * DT_FLUID, DT_FLUID, 1, NU,
+                                  "type none; Ubar 1e-3;", 1e-12, 1e-14)
     r = D / 2
     w("constant/demProperties", header("dictionary", "demProperties") + """
 contactModel hertzMindlinTsuji;

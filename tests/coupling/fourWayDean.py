@@ -47,6 +47,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(REPO, "scripts"))
 sys.path.insert(0, os.path.join(REPO, "scripts", "flow"))
+import curved  # noqa: E402
 import dense_spiral as ds  # noqa: E402
 import foamflow as ff  # noqa: E402
 
@@ -72,12 +73,6 @@ def run(cmd, cwd, log):
     if r.returncode != 0:
         sys.stdout.write(open(os.path.join(cwd, log)).read()[-3000:])
         sys.exit("fourWayDean: %s failed (exit %d) in %s" % (cmd[0], r.returncode, cwd))
-
-
-def deanfoam():
-    sys.path.insert(0, os.path.join(REPO, "scripts", "flow"))
-    import curved
-    return curved.deanfoam_exe()
 
 
 def set_coeff(text, key, value):
@@ -123,9 +118,9 @@ def prepare(c, work, name, phi, end, write, coeffs, np_=1):
         run([sys.executable, os.path.join(REPO, "scripts", "flow", "angularDecomposition.py"), ".", str(np_)], r,
             "log.angularDecomposition")
         run(["decomposePar", "-force"], r, "log.decomposePar")
-        run(["mpirun", "-np", str(np_), deanfoam(), "-parallel"], r, "log.deanFoam")
+        run(["mpirun", "-np", str(np_), curved.deanfoam_exe(), "-parallel"], r, "log.deanFoam")
     else:
-        run([deanfoam()], r, "log.deanFoam")
+        run([curved.deanfoam_exe()], r, "log.deanFoam")
     return r
 
 

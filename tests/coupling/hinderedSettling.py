@@ -148,18 +148,10 @@ def particle_block(phi, seed):
 
 
 def write_case(d, phi, drag, steps, seed, opts):
-    for sub in ("system", "constant", "0"):
-        os.makedirs(os.path.join(d, sub))
-    w = lambda rel, text: open(os.path.join(d, rel), "w").write(text)
-    w("system/blockMeshDict", steadycase.periodic_cube_block_mesh(L, N_BOX))
-    w("system/controlDict", steadycase.control_dict(steps * DT_FLUID, DT_FLUID, 10))
-    w("system/fvSchemes", steadycase.fv_schemes("Euler"))
-    w("system/fvSolution", steadycase.piso_solution(1e-12, 1e-14))
-    w("constant/transportProperties", header("dictionary", "transportProperties") +
-      "transportModel Newtonian;\nnu %r;\n" % NU)
-    # The mean pressure gradient that carries the suspension's excess weight (see the docstring).
-    w("constant/deanFoamProperties", header("dictionary", "deanFoamProperties") +
-      "drivingForce { type straight; direction (0 0 1); Ubar 1e-9; }\nsteadyTolerance 0;\n")
+    # The driving force is the mean pressure gradient that carries the suspension's excess weight
+    # (see the docstring).
+    w = steadycase.transient_case(d, steadycase.periodic_cube_block_mesh(L, N_BOX), steps * DT_FLUID, DT_FLUID,
+                                  10, NU, "type straight; direction (0 0 1); Ubar 1e-9;", 1e-12, 1e-14)
     w("constant/demProperties", header("dictionary", "demProperties") + """
 contactModel hertzMindlinTsuji;
 hertzMindlinTsujiCoeffs { normalForce noTension; tangentialDamping seed; }

@@ -3,7 +3,8 @@ hinderedSettling.py, suspensionViscosity.py, displacementFlow.py): the FoamFile 
 controlDict, a periodic cube's blockMesh, the second-order Gauss linear schemes (steady or Euler),
 the steady numerics (GAMG pressure and PBiCGStab velocity to the given absolute tolerances, one
 PIMPLE corrector, relaxation 0.9) and the transient ones (PISO, two pressure correctors, no
-relaxation); mesh_and_run meshes and runs a written case."""
+relaxation); transient_case writes a transient case's common files, mesh_and_run meshes and runs
+it."""
 
 
 def header(cls, obj):
@@ -87,3 +88,26 @@ def mesh_and_run(d, exe, env):
             if subprocess.run(cmd, cwd=d, stdout=f, stderr=subprocess.STDOUT, env=env).returncode != 0:
                 sys.stdout.write(open(os.path.join(d, log)).read()[-2000:])
                 sys.exit("%s failed in %s" % (cmd[0], d))
+
+
+def transient_case(d, block_mesh_dict, end_time, dt, write_interval, nu, driving, p_tol, u_tol):
+    """Case directory D of a transient deanFoam run: BLOCK_MESH_DICT, the controlDict (dt, ASCII
+    fields every WRITE_INTERVAL steps), Euler schemes, PISO numerics to the absolute tolerances,
+    viscosity NU and drivingForce { DRIVING } (steadyTolerance 0: to end_time). Returns
+    w(rel, text), the writer of the case's other files (demProperties, 0/)."""
+    import os
+    for sub in ("system", "constant", "0"):
+        os.makedirs(os.path.join(d, sub))
+
+    def w(rel, text):
+        with open(os.path.join(d, rel), "w") as f:
+            f.write(text)
+    w("system/blockMeshDict", block_mesh_dict)
+    w("system/controlDict", control_dict(end_time, dt, write_interval))
+    w("system/fvSchemes", fv_schemes("Euler"))
+    w("system/fvSolution", piso_solution(p_tol, u_tol))
+    w("constant/transportProperties", header("dictionary", "transportProperties") +
+      "transportModel Newtonian;\nnu %r;\n" % nu)
+    w("constant/deanFoamProperties", header("dictionary", "deanFoamProperties") +
+      "drivingForce { %s }\nsteadyTolerance 0;\n" % driving)
+    return w

@@ -85,11 +85,8 @@ def kd(phi):
 
 def write_case(d, phi, closure, steps, seed):
     """closure: "kd" (Krieger-Dougherty), "stresslet" or "none"."""
-    for sub in ("system", "constant", "0"):
-        os.makedirs(os.path.join(d, sub))
-    w = lambda rel, text: open(os.path.join(d, rel), "w").write(text)
     cyc = lambda a, b: "    %s { type cyclic; neighbourPatch %s; faces (%%s); }\n" % (a, b)
-    w("system/blockMeshDict", header("dictionary", "blockMeshDict") + """
+    block_mesh = (header("dictionary", "blockMeshDict") + """
 scale 1;
 vertices ((0 0 0) (%(X)r 0 0) (%(X)r %(Y)r 0) (0 %(Y)r 0) (0 0 %(Z)r) (%(X)r 0 %(Z)r) (%(X)r %(Y)r %(Z)r) (0 %(Y)r %(Z)r));
 blocks (hex (0 1 2 3 4 5 6 7) (%(nx)d %(ny)d %(nz)d) simpleGrading (1 1 1));
@@ -100,13 +97,8 @@ boundary
 """ % {"X": LX, "Y": H, "Z": LZ, "nx": NX, "ny": NY, "nz": NZ} + (cyc("xlo", "xhi") % "(0 4 7 3)")
       + (cyc("xhi", "xlo") % "(1 2 6 5)") + (cyc("zlo", "zhi") % "(0 3 2 1)") + (cyc("zhi", "zlo") % "(4 5 6 7)")
       + ");\n")
-    w("system/controlDict", steadycase.control_dict(steps * DT_FLUID, DT_FLUID, steps))
-    w("system/fvSchemes", steadycase.fv_schemes("Euler"))
-    w("system/fvSolution", steadycase.piso_solution(1e-13, 1e-15))
-    w("constant/transportProperties", header("dictionary", "transportProperties") +
-      "transportModel Newtonian;\nnu %r;\n" % NU)
-    w("constant/deanFoamProperties", header("dictionary", "deanFoamProperties") +
-      "drivingForce { type none; Ubar %r; }\nsteadyTolerance 0;\n" % UW)
+    w = steadycase.transient_case(d, block_mesh, steps * DT_FLUID, DT_FLUID, steps, NU,
+                                  "type none; Ubar %r;" % UW, 1e-13, 1e-15)
     closure_text = {"kd": "suspensionViscosity kriegerDougherty; kriegerDoughertyCoeffs { phiMax %r; intrinsicViscosity %r; }"
                           % (PHI_M, ETA),
                     "stresslet": "suspensionViscosity none; stresslet on;",

@@ -89,7 +89,7 @@ if(TARGET deanDemCase)
 endif()
 deandem_test(test_regression_peer regression regression/testPaperScenePeer.cpp)
 deandem_test(test_unit_batch unit unit/testBatchKernel.cpp)
-deandem_test(test_unit_fluid unit unit/testFluidForces.cpp unit/testCouplingMode.cpp unit/testDeanFlow.cpp unit/testSceneNumbers.cpp
+deandem_test(test_unit_fluid unit unit/testFluidForces.cpp unit/testWallMobility.cpp unit/testCouplingMode.cpp unit/testDeanFlow.cpp unit/testSceneNumbers.cpp
              unit/testSuspensionViscosity.cpp)
 deandem_test(test_unit_coupledStep unit unit/testCoupledStep.cpp)
 deandem_test(test_verification_settling verification verification/testSettling.cpp verification/testAnalyticCoupling.cpp)

@@ -757,6 +757,9 @@ void readCoupling(Section& top, DemCase& c, dem::Simulation& sim, std::vector<st
     f.undisturbedFlowForce = a.flag("undisturbedFlowForce", true);
     f.buoyancy = a.flag("buoyancy", true);
     f.saffmanMei = a.flag("saffmanMei", false);
+    // Optional, off by default: the validated analytic-mode results are without it.
+    if (a.found("wallCorrection"))
+        f.wallCorrection = a.word("wallCorrection", {"none", "faxenBrenner"}) == "faxenBrenner";
     const std::string lift = readInertialLift(a, f.lift);
     a.finish();
     cs.finish();
@@ -772,7 +775,9 @@ void readCoupling(Section& top, DemCase& c, dem::Simulation& sim, std::vector<st
     os << ", U " << an.flow.meanVelocity << " m/s, rho_f " << an.flow.density << ", mu " << an.flow.viscosity
        << "; drag " << dem::fluid::dragModelName(f.drag) << ", undisturbed-flow force "
        << (f.undisturbedFlowForce ? "yes" : "no") << ", buoyancy " << (f.buoyancy ? "yes" : "no")
-       << ", Saffman-Mei " << (f.saffmanMei ? "yes" : "no") << ", inertial lift " << lift;
+       << ", Saffman-Mei " << (f.saffmanMei ? "yes" : "no") << ", inertial lift " << lift
+       << ", wall correction " << (f.wallCorrection ? "faxenBrenner (Brenner 1961 normal, Faxen 1923 parallel, "
+                                                      "four walls superposed)" : "none");
     summary.push_back(os.str());
 }
 

@@ -1,6 +1,7 @@
 #include "dem/fluid/AnalyticTracking.hpp"
 
 #include "dem/fluid/DragIntegrator.hpp"
+#include "dem/fluid/WallMobility.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -52,11 +53,19 @@ TrackStepInfo trackStep(TrackedParticle& p, const AnalyticDuctFlow& flow, const 
     const Vec3 a = nd.explicitPart / m + o.gravity;
     const double sMax = 0.5 * (P.width - p.d), tMax = 0.5 * (P.height - p.d);
     if (!(sMax > 0) || !(tMax > 0)) throw Error("analytic tracking: the particle is larger than the duct section");
+    // Relaxation time per section component (s, stream, t): the walls raise the resistance to the
+    // slip by lambda (WallMobility.hpp), so tau / lambda; without the correction all three are tau.
+    Vec3 tauLocal(info.tau, info.tau, info.tau);
+    if (o.wallCorrection) {
+        const Vec3 lambda = ductWallFactors(p.d, P.width, P.height, f.s, f.t);
+        tauLocal = Vec3(info.tau / lambda[0], info.tau / lambda[1], info.tau / lambda[2]);
+        info.tau = tauLocal.minCoeff();
+    }
 
     if (flow.curved()) {
         // Local components (r, theta, z) at the start of the step (DragIntegrator.hpp).
         const double r = P.radiusOfCurvature + f.s;
-        const DragStepResult st = cylindricalDragStep(f.eS, f.eStream, r, p.v, f.u, a, info.tau, dt);
+        const DragStepResult st = cylindricalDragStep(f.eS, f.eStream, r, p.v, f.u, a, tauLocal, dt);
         double s = f.s + st.x[0], t = f.t + st.x[2];
         Vec3 vn = st.v;
         if (std::fabs(s) > sMax) { s = std::clamp(s, -sMax, sMax); vn[0] = 0; info.wallHit = true; }
@@ -66,9 +75,20 @@ TrackStepInfo trackStep(TrackedParticle& p, const AnalyticDuctFlow& flow, const 
         p.x = arcPosition(where.centre, p.x, r, rNew, st.x[1], t, eR, eTh);
         p.v = vn[0] * eR + vn[1] * eTh + vn[2] * Vec3::UnitZ();
     } else {
-        const DragStepResult st = exponentialDragStep(p.x, p.v, f.u, a, info.tau, dt);
-        p.x = st.x;
-        p.v = st.v;
+        if (o.wallCorrection) {
+            // in the section's frame (eS, eStream, eT), where the resistance is diagonal
+            Mat3 Q;
+            Q.row(0) = f.eS.transpose();
+            Q.row(1) = f.eStream.transpose();
+            Q.row(2) = f.eT.transpose();
+            const DragStepResult st = exponentialDragStep(Q * p.x, Q * p.v, Q * f.u, Q * a, tauLocal, dt);
+            p.x = Q.transpose() * st.x;
+            p.v = Q.transpose() * st.v;
+        } else {
+            const DragStepResult st = exponentialDragStep(p.x, p.v, f.u, a, info.tau, dt);
+            p.x = st.x;
+            p.v = st.v;
+        }
         const Vec3 d = p.x - where.centre;
         const double s = d.dot(f.eS), t = d.dot(f.eT);
         if (std::fabs(s) > sMax) {

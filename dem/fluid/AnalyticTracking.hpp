@@ -29,6 +29,9 @@ struct FluidForceOptions {
     bool saffmanMei = false;
     InertialLiftSettings lift;
     Vec3 gravity = Vec3::Zero();       // m/s^2; the particle's weight is applied here, not by the DEM
+    // The walls' resistance to the slip, normal (Brenner 1961) and parallel (Faxen 1923) to each
+    // of the duct's four walls, superposed (WallMobility.hpp); false: Stokes' unbounded drag.
+    bool wallCorrection = false;
 };
 
 struct TrackedParticle {
@@ -37,7 +40,7 @@ struct TrackedParticle {
 };
 
 struct TrackStepInfo {
-    double tau = 0;       // relaxation time m/beta used (s)
+    double tau = 0;       // relaxation time m/beta used (s); with wallCorrection the smallest component's
     double reP = 0;       // particle Reynolds number of the slip
     bool wallHit = false; // the centre was put back at d/2 from a wall
 };

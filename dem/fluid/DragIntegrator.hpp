@@ -52,6 +52,21 @@ inline DragStepResult exponentialDragStep(const Vec3& x, const Vec3& v, const Ve
     return {x + vInf * dt + dev * (tau * oneMinus), vInf + dev * decay};
 }
 
+// The same step with a relaxation time per component (the components of x, v, u and a in one
+// orthonormal frame; a wall's resistance differs normal and parallel to it, WallMobility.hpp):
+// the drag is diagonal in that frame, so each component relaxes on its own as above.
+inline DragStepResult exponentialDragStep(const Vec3& x, const Vec3& v, const Vec3& u, const Vec3& a,
+                                          const Vec3& tau, double dt) {
+    DragStepResult out;
+    for (int k = 0; k < 3; ++k) {
+        const DragStepResult c = exponentialDragStep(Vec3(x[k], 0, 0), Vec3(v[k], 0, 0), Vec3(u[k], 0, 0),
+                                                     Vec3(a[k], 0, 0), tau[k], dt);
+        out.x[k] = c.x[0];
+        out.v[k] = c.v[0];
+    }
+    return out;
+}
+
 // The same step for a particle going round an axis of curvature (along z), taken in the
 // cylindrical components (r, theta, z) at its start: eR, eTh the unit vectors there, r its distance
 // from the axis; v, u, a Cartesian. A Cartesian step with u frozen moves the particle along the
@@ -63,14 +78,22 @@ inline DragStepResult exponentialDragStep(const Vec3& x, const Vec3& v, const Ve
 //   dv_r/dt     = ... + v_theta^2 / r,   dv_theta/dt = ... - v_r v_theta / r.
 // Returns x = (dr, arc length along theta, dz) and v in the start's components (arcPosition maps
 // them back).
+// tauLocal: a relaxation time per local component (r, theta, z); the scalar overload below is
+// the isotropic case.
 inline DragStepResult cylindricalDragStep(const Vec3& eR, const Vec3& eTh, double r, const Vec3& v, const Vec3& u,
-                                          const Vec3& a, double tau, double dt) {
+                                          const Vec3& a, const Vec3& tauLocal, double dt) {
     const Vec3 vl(v.dot(eR), v.dot(eTh), v.dot(Vec3::UnitZ()));
     const Vec3 ul(u.dot(eR), u.dot(eTh), u.dot(Vec3::UnitZ()));
     Vec3 al(a.dot(eR), a.dot(eTh), a.dot(Vec3::UnitZ()));
     al[0] += vl[1] * vl[1] / r;  // inertia of the turning path (centrifugal)
     al[1] -= vl[0] * vl[1] / r;  // Coriolis term of d(v_theta)/dt in cylindrical components
-    return exponentialDragStep(Vec3::Zero(), vl, ul, al, tau, dt);
+    if (tauLocal[0] == tauLocal[1] && tauLocal[1] == tauLocal[2])
+        return exponentialDragStep(Vec3::Zero(), vl, ul, al, tauLocal[0], dt);
+    return exponentialDragStep(Vec3::Zero(), vl, ul, al, tauLocal, dt);
+}
+inline DragStepResult cylindricalDragStep(const Vec3& eR, const Vec3& eTh, double r, const Vec3& v, const Vec3& u,
+                                          const Vec3& a, double tau, double dt) {
+    return cylindricalDragStep(eR, eTh, r, v, u, a, Vec3(tau, tau, tau), dt);
 }
 
 // The point at distance rNew from the axis through `centre` (along z), height z, at the angle of

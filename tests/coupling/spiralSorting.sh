@@ -34,7 +34,8 @@
 # The assumed radius, for the sensitivity study of docs/lift-dns.md: SPIRAL_RADIUS (m, default
 # 3e-3) and SPIRAL_MEAN_VELOCITY (m/s, default 0.066882, De = 0.47 at 3 mm) move the sector, the
 # bead lattices and the flow together; END_TIME and MAP_BLOCK (its Re_c range must hold the
-# run's) are the caller's.
+# run's) are the caller's. SPIRAL_WALL_CORRECTION (none, the default, or faxenBrenner): the walls'
+# resistance to the beads' migration (dem/fluid/WallMobility.hpp).
 set -uo pipefail
 run=$1 work=$2 block=$3 endTime=${4:-1.409} lift=${5:-map} size=${6:-ci}
 case $size in
@@ -46,6 +47,7 @@ export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
 rm -rf "$work"; mkdir -p "$work/constant"
 R=${SPIRAL_RADIUS:-3e-3}
 U=${SPIRAL_MEAN_VELOCITY:-0.066882}
+wall=${SPIRAL_WALL_CORRECTION:-none}
 # the sector and the lattices at radius R: radial R -+ 50 um (lattices R -+ 45 um), the sector's
 # bounding box in y scaled with the outer radius (0.43 mm at R = 3 mm)
 read -r rIn rOut lIn lOut yHi <<<"$(awk -v R="$R" 'BEGIN { printf "%.6g %.6g %.6g %.6g %.6g", R - 50e-6, R + 50e-6, R - 45e-6, R + 45e-6, 0.43e-3 * (R + 50e-6) / 3.05e-3 }')"
@@ -73,6 +75,7 @@ coupling
         duct curved; centre (0 0 0); radiusOfCurvature $R;
         width 100e-6; height 50e-6; meanVelocity $U; fluidDensity 1000; viscosity 1e-3;
         drag schillerNaumann; undisturbedFlowForce yes; buoyancy yes; saffmanMei no;
+        wallCorrection $wall;
 EOT
 liftBlock
 cat <<EOT

@@ -249,6 +249,16 @@ TEST(DemCase, AnalyticCouplingReadsBack) {
     // The weight moves from the DEM's body force to the fluid step (with buoyancy).
     EXPECT_EQ(c.analytic.forces.gravity.z(), -9.81);
     EXPECT_EQ(sim.body.acceleration, dem::Vec3::Zero());
+    EXPECT_FALSE(c.analytic.forces.wallCorrection);  // absent: none, the validated results' setting
+    dem::Simulation sim2;
+    const deanDem::DemCase w = deanDem::readDemCase(
+        writeCase("analyticWall", replaced(replaced(goodCase, "neighbourSearch", analyticCoupling),
+                                           "drag schillerNaumann;", "drag schillerNaumann; wallCorrection faxenBrenner;")),
+        sim2);
+    EXPECT_TRUE(w.analytic.forces.wallCorrection);
+    bool said = false;
+    for (const auto& line : w.summary) said |= line.find("wall correction faxenBrenner") != std::string::npos;
+    EXPECT_TRUE(said) << "the start-up summary names the wall correction";
 }
 
 TEST(DemCase, UnknownCouplingModeListsValidOnes) {
@@ -267,6 +277,8 @@ TEST(DemCase, AnalyticCouplingBadInput) {
                    {"demProperties", "coupling.analyticCoeffs.drag", "diFelice", "allowed: schillerNaumann"});
     expectMentions(errorOf("aGrid", replaced(withA, "drag schillerNaumann;", "drag schillerNaumann; nHeight -5;")),
                    {"demProperties", "coupling.analyticCoeffs.nHeight", "0 (automatic) or >= 8"});
+    expectMentions(errorOf("aWall", replaced(withA, "drag schillerNaumann;", "drag schillerNaumann; wallCorrection yes;")),
+                   {"demProperties", "coupling.analyticCoeffs.wallCorrection", "'yes' is not allowed", "none, faxenBrenner"});
     expectMentions(errorOf("aLift", replaced(withA, "inertialLift coefficientTable;", "inertialLift asmolov;")),
                    {"demProperties", "coupling.analyticCoeffs.inertialLift", "none, coefficientTable"});
     expectMentions(errorOf("aTable", replaced(withA, "fL (0 0 -1);", "fL (0 -1);")),

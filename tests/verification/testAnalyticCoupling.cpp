@@ -5,6 +5,7 @@
 #include "dem/fluid/AnalyticTracking.hpp"
 #include "dem/fluid/DragCoupling.hpp"
 #include "dem/fluid/DragIntegrator.hpp"
+#include "dem/fluid/WallMobility.hpp"
 
 #include <gtest/gtest.h>
 #include <cmath>
@@ -68,6 +69,75 @@ TEST(AnalyticTracking, SettlingAcrossStraightDuctAnyStep) {
         EXPECT_NEAR(-p.v.z(), vs, 1e-3 * vs) << "dt/tau = " << h;
         EXPECT_NEAR(p.v.y(), flow.axial(0, p.x.z()), 1e-3 * flow.axial(0, 0));  // carried with the flow
     }
+}
+
+TEST(AnalyticTracking, WallCorrectionSettlingTime) {
+    // With wallCorrection the settling speed across the height is v_s / lambda_t(z) (Brenner 1961
+    // normal to the floor and the ceiling, Faxen 1923 parallel to the side walls: WallMobility.hpp,
+    // whose factors tests/unit/testWallMobility.cpp checks against published values). The time
+    // to fall from z = 0 to z = -15 um (2 um gap left, h/a = 4) is then the quadrature
+    // T = int lambda_t(z) dz / v_s (Simpson, 2000 intervals); the tracking's is read where the
+    // path crosses -15 um. Tolerance 1e-3: the SN correction at Re_p = 7e-5 (1.5e-4 of the drag)
+    // and lambda frozen over a step of 1.4 nm (1e-6). Without the correction T = 15 um / v_s.
+    const AnalyticDuctFlow flow(duct(0));
+    const DuctPlacement where{Vec3::Zero(), 1, 0};  // flow +y, width x (100 um), height z (50 um)
+    const double d = 5e-6, tau = stokesRelaxationTime(2000, d, 1e-3), vs = tau * 0.5 * 9.81, zEnd = -15e-6;
+    double quad = 0;
+    const int n = 2000;
+    for (int k = 0; k <= n; ++k) {
+        const double z = zEnd * k / n, w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
+        quad += w * ductWallFactors(d, 100e-6, 50e-6, 0, z)[2];
+    }
+    quad *= std::fabs(zEnd) / n / 3 / vs;
+    for (bool corrected : {false, true}) {
+        FluidForceOptions o;
+        o.gravity = Vec3(0, 0, -9.81);
+        o.wallCorrection = corrected;
+        TrackedParticle p{Vec3::Zero(), Vec3::Zero(), d, 2000};
+        p.v = sampleDuctFlow(flow, where, p.x).u;
+        const double dt = 1e-4;
+        double t = 0, zPrev = 0;
+        while (p.x.z() > zEnd) {
+            zPrev = p.x.z();
+            trackStep(p, flow, where, o, dt);
+            t += dt;
+            ASSERT_LT(t, 10.0);
+        }
+        const double tCross = t - dt * (zEnd - p.x.z()) / (zPrev - p.x.z());
+        const double expected = corrected ? quad : std::fabs(zEnd) / vs;
+        std::printf("wallCorrection %s: settling time %.6f s, expected %.6f s\n", corrected ? "on" : "off", tCross,
+                    expected);
+        EXPECT_NEAR(tCross / expected, 1, 1e-3);
+        EXPECT_NEAR(p.v.y(), flow.axial(0, p.x.z()), 1e-3 * flow.axial(0, 0));  // still carried with the flow
+    }
+    EXPECT_GT(quad * vs / 15e-6, 1.3);  // the walls slow it by more than 30 % on this path
+}
+
+TEST(AnalyticTracking, WallCorrectionInTheCurvedStep) {
+    // The radial slip of a heavy sphere in a curved duct (CentrifugalSlipInCurvedDuct) is a
+    // force over a resistance: with wallCorrection the resistance to radial motion is lambda_s
+    // (normal to the inner and outer walls, parallel to floor and ceiling), so the slip is
+    // divided by it. Tolerance 1e-3 as there.
+    const AnalyticDuctFlow flow(duct(1e-3));
+    const DuctPlacement where;
+    FluidForceOptions o;
+    o.wallCorrection = true;
+    const double d = 5e-6, rhoP = 2000, tauP = rhoP * d * d / (18 * 1e-3);
+    TrackedParticle p{Vec3(1e-3 + 40e-6, 0, 18e-6), Vec3::Zero(), d, rhoP};  // near the outer wall and the ceiling
+    p.v = sampleDuctFlow(flow, where, p.x).u;
+    double slip = 0, predicted = 0, lambdaS = 0;
+    for (int k = 0; k < 30; ++k) {
+        const FluidSample f = sampleDuctFlow(flow, where, p.x);
+        const double r = 1e-3 + f.s, w = f.u.dot(f.eStream);
+        lambdaS = ductWallFactors(d, 100e-6, 50e-6, f.s, f.t)[0];
+        trackStep(p, flow, where, o, 10 * tauP);
+        slip = p.v.dot(sampleDuctFlow(flow, where, p.x).eS) - f.u.dot(f.eS);
+        predicted = tauP * (1 - 1000.0 / rhoP) * w * w / r / lambdaS;
+    }
+    std::printf("radial slip with wall correction %.6e m/s, predicted %.6e m/s (lambda_s %.4f)\n", slip, predicted,
+                lambdaS);
+    EXPECT_GT(lambdaS, 1.3);
+    EXPECT_NEAR(slip / predicted, 1, 1e-3);
 }
 
 TEST(AnalyticTracking, InertialLiftMagnitudeAndRange) {

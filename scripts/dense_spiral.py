@@ -7,9 +7,12 @@
       The coupled run then starts in the flow the lift data assume (U_m of the developed profile);
       mode oneWay needs it (the fluid is frozen).
   dense_spiral.py study CASE WORK [--phi 0.005,0.05,0.1,0.15] [--modes oneWay[,fourWay]] [--end T]
+                  [--wall-correction]
       One run per (mode, phi) in WORK/<mode>-phi<phi>: CASE copied with demProperties' _mode and
       _phiBox set (oneWay with contacts yes: the collisions in the frozen flow; fourWay: with the
       fluid's response), deanFoam to T, then the table of `summary` and WORK/dense_spiral.png.
+      --wall-correction (oneWay only): wallCorrection faxenBrenner in oneWayCoeffs (the walls'
+      hindered mobility, dem/fluid/WallMobility.hpp), in WORK/oneWayWall-phi<phi>.
   dense_spiral.py summary WORK
       The table and the plot of the runs in WORK (directories <mode>-phi<phi>; a control without
       contacts can sit beside them as noContacts-phi<phi>).
@@ -66,7 +69,7 @@ def set_entry(text, key, value):
     return new
 
 
-def prepare(case, run, mode, phi, end):
+def prepare(case, run, mode, phi, end, wall=False):
     if os.path.exists(run):
         shutil.rmtree(run)
     os.makedirs(run)
@@ -78,6 +81,11 @@ def prepare(case, run, mode, phi, end):
     text = open(dem).read()
     text = set_entry(text, "_mode", mode)
     text = set_entry(text, "_phiBox", "%.6g" % box)
+    if wall:
+        text, n = re.subn(r"(?m)^(\s*)oneWayCoeffs\s*\n(\s*)\{\n", r"\g<0>\g<2>    wallCorrection      faxenBrenner;\n",
+                          text, count=1)
+        if n != 1:
+            sys.exit("dense_spiral: no oneWayCoeffs block for --wall-correction")
     # the lift data: the include is relative to the case in the repository
     text = text.replace('#include "../../../tools/', '#include "%s/tools/' % REPO)
     open(dem, "w").write(text)
@@ -159,8 +167,9 @@ def plot(series, P, out):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 3, figsize=(16, 4.4))
-    styles = {"oneWay": "-", "fourWay": "--", "noContacts": ":"}
-    names = {"oneWay": "frozen flow + contacts", "noContacts": "frozen flow, no contacts", "fourWay": "fourWay"}
+    styles = {"oneWay": "-", "fourWay": "--", "noContacts": ":", "oneWayWall": "-."}
+    names = {"oneWay": "frozen flow + contacts", "noContacts": "frozen flow, no contacts", "fourWay": "fourWay",
+             "oneWayWall": "frozen + contacts, wall correction"}
     w, h = 1e6 * P["width"], 1e6 * P["height"]
     # one colour per volume fraction, one line style per mode (frozen and four-way side by side)
     phis = sorted({round(phi, 4) for _, phi in series})
@@ -203,7 +212,10 @@ def main():
     ap.add_argument("--phi", default="0.005,0.05,0.1,0.15")
     ap.add_argument("--modes", default="oneWay")
     ap.add_argument("--end", type=float, default=2.0)
+    ap.add_argument("--wall-correction", action="store_true")
     a = ap.parse_args()
+    if a.wall_correction and a.modes != "oneWay":
+        sys.exit("dense_spiral: --wall-correction is for --modes oneWay (deanFoam takes the key in oneWay only)")
     if a.command == "develop":
         develop(os.path.abspath(a.dirs[0]))
     elif a.command == "summary":
@@ -214,8 +226,8 @@ def main():
             develop(case)
         for mode in a.modes.split(","):
             for phi in (float(p) for p in a.phi.split(",")):
-                run = os.path.join(work, "%s-phi%g" % (mode, phi))
-                prepare(case, run, mode, phi, a.end)
+                run = os.path.join(work, "%s%s-phi%g" % (mode, "Wall" if a.wall_correction else "", phi))
+                prepare(case, run, mode, phi, a.end, a.wall_correction)
                 wall = run_case(run)
                 print("dense_spiral: %s phi %g to t = %g s in %.0f s" % (mode, phi, a.end, wall))
         summary(work)

@@ -356,6 +356,27 @@ ParticleCoupling::ParticleCoupling
                 << exit(FatalIOError);
         }
     }
+    if (opt_.wallCorrection)
+    {
+        // The section the factors need: the case's one curvedDuct wall entry (about the axis
+        // the particles step round, checked above).
+        if (case_.curvedDucts.size() != 1)
+        {
+            FatalIOErrorInFunction(demProps)
+                << "coupling." << modeName(mode_) << "Coeffs.wallCorrection faxenBrenner needs the duct's"
+                << " section: exactly one walls entry of type curvedDuct (found "
+                << label(case_.curvedDucts.size()) << ")" << exit(FatalIOError);
+        }
+        const ::deanDem::CurvedDuctWalls& w = case_.curvedDucts.front();
+        opt_.wallRadius = w.radius();
+        opt_.wallWidth = w.width();
+        opt_.wallHeight = w.height();
+        opt_.wallZ = w.placement().centre.z();
+        Info<< "deanFoam: wallCorrection faxenBrenner: the walls' resistance to the slip (Brenner 1961"
+            << " normal, Faxen 1923 parallel, four walls superposed) in the section of walls."
+            << w.name.c_str() << ": R " << opt_.wallRadius << " m, " << opt_.wallWidth << " x "
+            << opt_.wallHeight << " m" << nl;
+    }
     if (sim_.body.centrifugal.form != dem::Centrifugal::Form::none)
     {
         FatalIOErrorInFunction(demProps)
@@ -716,7 +737,7 @@ void ParticleCoupling::read(const dictionary& coupling, const fileName&)
         "ddtAlpha", "semiImplicit", "interpolation", "kernel", "diffusionCoeffs",
         "particlesFrozen", "sampleKernel", "pressureGradientForce", "alphaSampling",
         "suspensionViscosity", "kriegerDoughertyCoeffs", "stresslet", "forceDiscretisation", "ddtCorrWeight",
-        "viscousForce", "contacts", "streamwiseAverage",
+        "viscousForce", "contacts", "streamwiseAverage", "wallCorrection",
         // read by the DemCase reader (setUpInertialLift)
         "inertialLift", "coefficientTableCoeffs", "coefficientMapCoeffs"
     });
@@ -790,6 +811,18 @@ void ParticleCoupling::read(const dictionary& coupling, const fileName&)
                 << exit(FatalIOError);
         }
         contacts_ = onOff(d, "contacts");
+    }
+    // Optional, none unless stated; oneWay only (CoupledStep.hpp: the exchange sums keep the
+    // unbounded drag coefficient, so nothing of the walls' resistance could go back).
+    opt_.wallCorrection =
+        d.found("wallCorrection")
+     && choice(d, "wallCorrection", wordList({"none", "faxenBrenner"})) == "faxenBrenner";
+    if (opt_.wallCorrection && mode_ != Mode::oneWay)
+    {
+        FatalIOErrorInFunction(d)
+            << "wallCorrection faxenBrenner is for mode oneWay (the momentum exchange of twoWay and"
+            << " fourWay carries one drag coefficient per particle, not the walls' resistance per"
+            << " direction): use none, or mode oneWay" << exit(FatalIOError);
     }
     if (viscousForce_ && !modelA_)
     {

@@ -55,6 +55,12 @@
                       Model A only (its fluid's stress is alpha-weighted and
                       the particles take the rest; refused with model B and
                       with suspensionViscosity kriegerDougherty).
+      wallCorrection  none | faxenBrenner (optional, none; oneWay only): the
+                      walls' resistance to the particles' slip, normal (Brenner
+                      1961) and parallel (Faxen 1923) to each wall of the case's
+                      one curvedDuct section, superposed (dem/fluid/
+                      WallMobility.hpp). oneWay only: the exchange of twoWay and
+                      fourWay carries a scalar drag coefficient per particle.
       interpolation   cell | cellPoint (OpenFOAM's interpolation classes)
       kernel          diffusion | none; diffusionCoeffs { bandwidth b; } (m)
                       Sun & Xiao (2015), Int. J. Multiphase Flow 72:149: the

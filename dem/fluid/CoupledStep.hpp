@@ -25,6 +25,7 @@
 #include "dem/fluid/DragIntegrator.hpp"
 #include "dem/fluid/FluidForces.hpp"
 #include "dem/fluid/InertialLift.hpp"
+#include "dem/fluid/WallMobility.hpp"
 
 #include <cmath>
 #include <vector>
@@ -58,6 +59,12 @@ struct CoupledStepOptions {
     // u sends the particle along its start's tangent (an outward drift of U^2 dt / (2 r)).
     bool curved = false;
     Vec3 axisPoint = Vec3::Zero();
+    // The walls' hindered mobility (WallMobility.hpp) in a curved duct about axisPoint: the section
+    // s = r - wallRadius across wallWidth, t = z - wallZ across wallHeight. The drag of each local
+    // component (r, theta, z) is beta lambda_k; the exchange sums keep the unbounded beta, so the
+    // caller allows it where nothing goes back to the fluid (deanFoam: oneWay).
+    bool wallCorrection = false;
+    double wallRadius = 0, wallWidth = 0, wallHeight = 0, wallZ = 0;
     // Off: Zhou, Kuang, Chu & Yu (2010, JFM 661:482) model B in its set-I form, the form of
     // OpenFOAM's DPMFoam: no resolved pressure-gradient force on the particles and the drag
     // divided by eps instead (beta_B = beta_A / eps: in a uniform bed -V_p grad p is the
@@ -142,6 +149,8 @@ inline ParticleFluidState stateOf(const ParticleStore& p, const MaterialTable& m
 inline void fluidSubStep(ParticleStore& p, const MaterialTable& mats, FluidSampleArrays& s,
                          const CoupledStepOptions& o, double dt, bool moveParticles, bool positionsDone,
                          ExchangeSums& sums, double weight) {
+    if (o.wallCorrection && !o.curved)
+        throw Error("coupled step: the wall correction is implemented for a curved duct's section only");
     const int n = p.nLocal();
     for (int i = 0; i < n; ++i) {
         // Where this sub-step's fluid step starts: after the contact step (positionsDone) the
@@ -190,7 +199,13 @@ inline void fluidSubStep(ParticleStore& p, const MaterialTable& mats, FluidSampl
         Vec3 vBar = p.velocity[i];
         if (moveParticles && o.curved) {
             const Vec3 a = (fp + fb + fl) / m + o.gravity;
-            const DragStepResult r = cylindricalDragStep(eR, eTh, r0, p.velocity[i], st.u, a, relaxationTime(m, beta), dt);
+            const double tau = relaxationTime(m, beta);
+            Vec3 tauLocal(tau, tau, tau);
+            if (o.wallCorrection) {
+                const Vec3 lambda = ductWallFactors(st.d, o.wallWidth, o.wallHeight, r0 - o.wallRadius, x0.z() - o.wallZ);
+                tauLocal = Vec3(tau / lambda[0], tau / lambda[1], tau / lambda[2]);
+            }
+            const DragStepResult r = cylindricalDragStep(eR, eTh, r0, p.velocity[i], st.u, a, tauLocal, dt);
             Vec3 eR1, eTh1;
             const Vec3 x1 = arcPosition(o.axisPoint, x0, r0, r0 + r.x[0], r.x[1], (x0 - o.axisPoint).z() + r.x[2], eR1, eTh1);
             vBar = (r.x[0] * eR + r.x[1] * eTh + r.x[2] * Vec3::UnitZ()) / dt;  // in the frame of u

@@ -42,6 +42,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace dem::fluid {
 
@@ -64,12 +65,46 @@ inline double brennerNormalSeries(double hOverA) {
     return 4.0 / 3.0 * sa * sum;
 }
 
+namespace detail {
+// Brenner's series tabulated once, as ln(lambda - 1) on a uniform grid of ln(delta/a) over
+// [1e-3, 1e4]: both ends of that curve are nearly straight (lambda - 1 ~ a/delta near contact,
+// 9/8 a/h far away), so cubic interpolation on 2049 points holds the series to 1e-10
+// (tests/unit/testWallMobility.cpp). Why a table: a dense run evaluates the factor four times per
+// particle and DEM step, and near a wall the series needs hundreds of terms (a 255-cell oneWay
+// run with contacts, phi 0.05 for 2 s beside another run, took 290 s with the series in every call,
+// 116 s with the table).
+struct NormalTable {
+    static constexpr int n = 2049;
+    double x0 = 0, dx = 0;
+    std::vector<double> y;
+    NormalTable() : x0(std::log(1e-3)), dx((std::log(1e4) - std::log(1e-3)) / (n - 1)), y(n) {
+        for (int k = 0; k < n; ++k) y[k] = std::log(brennerNormalSeries(1 + std::exp(x0 + k * dx)) - 1);
+    }
+    double operator()(double gap) const {
+        const double u = (std::log(gap) - x0) / dx;
+        const int i = std::clamp(static_cast<int>(std::floor(u)), 1, n - 3);
+        const double t = u - i;  // in [0, 1) between nodes i and i + 1 (cubic through i - 1 .. i + 2)
+        const double w0 = -t * (t - 1) * (t - 2) / 6, w1 = (t + 1) * (t - 1) * (t - 2) / 2,
+                     w2 = -(t + 1) * t * (t - 2) / 2, w3 = (t + 1) * t * (t - 1) / 6;
+        return 1 + std::exp(w0 * y[i - 1] + w1 * y[i] + w2 * y[i + 1] + w3 * y[i + 2]);
+    }
+};
+inline const NormalTable& normalTable() {
+    static const NormalTable table;  // built on first use (thread-safe in C++11 and later)
+    return table;
+}
+}  // namespace detail
+
 // Resistance factor for motion normal to one plane wall; hOverA = centre distance / radius > 1.
 inline double wallFactorNormal(double hOverA) {
     if (!(hOverA > 1)) throw Error("wall mobility: the sphere's centre must be more than one radius from the wall");
     const double gap = hOverA - 1;  // delta / a
     if (gap < 1e-3) return 1 / gap + 0.2 * std::log(1 / gap) + 0.971;  // Cox & Brenner 1967 lubrication
-    return brennerNormalSeries(hOverA);
+    if (gap > 1e4) {
+        const double k = 1 / hOverA;  // reflections to third order; the next term is O(k^4) < 1e-16
+        return 1 / (1 - 9.0 / 8.0 * k + 0.5 * k * k * k);
+    }
+    return detail::normalTable()(gap);
 }
 
 // Resistance factor for motion parallel to one plane wall.

@@ -227,6 +227,12 @@ def bad_input(work):
          ["viscousForce on is for volumeAveragedModel A", "demProperties"]),
         (lambda s: s.replace(k, "    contacts yes;\n" + k, 1),
          ["key 'contacts' is for mode oneWay", "demProperties"]),
+        # the walls' hindered mobility: a fixed list of names, and oneWay only (the exchange
+        # carries one drag coefficient per particle)
+        (lambda s: s.replace(k, "    wallCorrection brenner;\n" + k, 1),
+         ["wallCorrection 'brenner' is not allowed (one of: none, faxenBrenner)", "demProperties"]),
+        (lambda s: s.replace(k, "    wallCorrection faxenBrenner;\n" + k, 1),
+         ["wallCorrection faxenBrenner is for mode oneWay", "demProperties"]),
         (lambda s: s.replace(k, "    inertialLift coefficientTable;\n    coefficientTableCoeffs { position (0 0.5);"
                                 " fL (0 0.1); reRange (0 100); sizeRatioRange (0 1); aspectRatioRange (1 2);"
                                 " source \"test\"; }\n" + k, 1)

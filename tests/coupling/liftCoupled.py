@@ -30,6 +30,13 @@ than 4 x 5 % of that displacement away from the one with it (asserted too), so a
 is missing, of the wrong sign or of the wrong size fails. Printed, not asserted: the coupled run
 without the lift, and the difference of the lift's shares (map - none) of the two modes.
 
+The walls' hindered mobility (`wallCorrection faxenBrenner`, dem/fluid/WallMobility.hpp), which
+deanFoam takes in oneWay only, is checked the same way: both modes run once more with it, and the
+correction's share of the displacements (with - without) must agree between them within the same
+5 % of the largest displacement, while in the analytic mode it must exceed twice that (so a
+coupled mode that ignored the key would fail). Measured 2026-12-22: shares agree to 1.6 % (0.55 um);
+the share is 12.8 % (4.35 um); oneWay with the correction against the analytic mode with it 1.74 %.
+
 Usage: liftCoupled.py DEANDEMRUN MAP_BLOCK WORKDIR
 """
 import glob
@@ -110,8 +117,8 @@ def displacements(case):
     return start, {i: (end[i][0] - start[i][0], end[i][1] - start[i][1]) for i in end}
 
 
-def analytic(run, work, block, lift):
-    case = os.path.join(work, "analytic-" + lift)
+def analytic(run, work, block, lift, wall=False):
+    case = os.path.join(work, "analytic-" + lift + ("-wall" if wall else ""))
     shutil.rmtree(case, ignore_errors=True)
     os.makedirs(os.path.join(case, "constant"))
     with open(os.path.join(case, "constant", "demProperties"), "w") as f:
@@ -123,10 +130,10 @@ def analytic(run, work, block, lift):
     {
         duct curved; centre (0 0 %g); radiusOfCurvature %g;
         width %g; height %g; meanVelocity %.8g; fluidDensity 1000; viscosity 1e-3;
-        drag schillerNaumann; undisturbedFlowForce yes; buoyancy yes; saffmanMei no;
+        drag schillerNaumann; undisturbedFlowForce yes; buoyancy yes; saffmanMei no; wallCorrection %s;
 %s    }
 }
-""" % (H / 2, R, W, H, UBAR, lift_block(block, lift)))
+""" % (H / 2, R, W, H, UBAR, "faxenBrenner" if wall else "none", lift_block(block, lift)))
     r = subprocess.run([run, "-case", case], capture_output=True, text=True)
     open(os.path.join(case, "log"), "w").write(r.stdout + r.stderr)
     if r.returncode != 0:
@@ -145,8 +152,8 @@ def steady_fluid(work):
     return fluid
 
 
-def coupled(work, fluid, block, lift):
-    case = os.path.join(work, "oneWay-" + lift)
+def coupled(work, fluid, block, lift, wall=False):
+    case = os.path.join(work, "oneWay-" + lift + ("-wall" if wall else ""))
     shutil.rmtree(case, ignore_errors=True)
     for d in ("constant", "system"):
         shutil.copytree(os.path.join(fluid, d), os.path.join(case, d))
@@ -172,13 +179,13 @@ coupling
     oneWayCoeffs
     {
         fluidDensity 1000; drag schillerNaumann; saffmanMei off; volumeAveragedModel A; ddtAlpha off;
-        semiImplicit on; interpolation cellPoint; viscousForce on;
+        semiImplicit on; interpolation cellPoint; viscousForce on; wallCorrection %s;
         // the beads are larger than the 1.25 x 1.25 x 52 um cells: their volume is smoothed (the
         // fluid fraction enters no force here: oneWay, Schiller-Naumann does not take it)
         kernel diffusion; diffusionCoeffs { bandwidth 6e-6; }
 %s    }
 }
-""" % (R - W / 2, R + W / 2, H, lift_block(block, lift)))
+""" % (R - W / 2, R + W / 2, H, "faxenBrenner" if wall else "none", lift_block(block, lift)))
     env = dict(ff.FOAM_ENV)
     env.pop("FOAM_ABORT", None)
     with open(os.path.join(case, "log.deanFoam"), "w") as log:
@@ -202,6 +209,14 @@ def main():
     fluid = steady_fluid(work)
     cstart, c = coupled(work, fluid, block, "map")
     _, c0 = coupled(work, fluid, block, "none")
+    _, aw = analytic(run, work, block, "map", wall=True)
+    _, cw = coupled(work, fluid, block, "map", wall=True)
+    errw = max(math.hypot(cw[i][0] - aw[i][0], cw[i][1] - aw[i][1]) for i in a)
+    wall_share = max(math.hypot(aw[i][0] - a[i][0], aw[i][1] - a[i][1]) for i in a)
+    dw = max(math.hypot((cw[i][0] - c[i][0]) - (aw[i][0] - a[i][0]), (cw[i][1] - c[i][1]) - (aw[i][1] - a[i][1]))
+             for i in a)
+    print("wallCorrection: oneWay - analytic at most %.3f um; the correction's share %.3f um (analytic), the two"
+          " modes' shares differ by at most %.3f um" % (1e6 * errw, 1e6 * wall_share, 1e6 * dw))
     # the same release in both (the lattice has no jitter): 1e-12 m, the round-off of the
     # positions' printing (9 digits of ~3e-3 m is 3e-12 of the radius, far less of s and t)
     release = max(math.hypot(cstart[i][0] - start[i][0], cstart[i][1] - start[i][1]) for i in start)
@@ -222,7 +237,13 @@ def main():
              for i in a)
     print("no lift: oneWay - analytic at most %.3f um; the lift's share (map - none) differs by at most %.3f um"
           % (1e6 * err0, 1e6 * dl))
-    ok = err <= TOL * scale and lift_share > CONTROL_FACTOR * TOL * scale
+    # the wall correction (oneWay's wallCorrection against the analytic mode's): its share must be
+    # the same in both within the tolerance, and large enough that a coupled mode without it fails
+    okw = dw <= TOL * scale and wall_share > 2 * TOL * scale
+    print("wallCorrection: the two modes' shares differ by %.2f %% of the largest displacement (tolerance %g %%);"
+          " the share is %.1f %% (must exceed %g %%): %s"
+          % (100 * dw / scale, 100 * TOL, 100 * wall_share / scale, 200 * TOL, "PASS" if okw else "FAIL"))
+    ok = err <= TOL * scale and lift_share > CONTROL_FACTOR * TOL * scale and okw
     print("coupled lift: %d beads over %g s; largest displacement %.3f um; oneWay - analytic at most %.3f um (%.2f %%,"
           " tolerance %g %%); the lift's share %.3f um (%.1f %%, must exceed %g %%): %s"
           % (len(a), END, 1e6 * scale, 1e6 * err, 100 * err / scale, 100 * TOL, 1e6 * lift_share,

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 
 using namespace dem;
@@ -44,7 +45,17 @@ TEST(WallMobility, FarFieldAndLubricationLimits) {
     std::printf("normal at delta/a = 1e-3: series %.6f, lubrication %.6f\n", series, limit);
     EXPECT_NEAR(series / limit, 1.0, 1e-5);
     EXPECT_NEAR(wallFactorNormal(1 + 0.5e-3), 2e3 + 0.2 * std::log(2e3) + 0.971, 1e-6);  // the limit below 1e-3
-    EXPECT_EQ(wallFactorNormal(1.5), brennerNormalSeries(1.5));
+    // The factor the code uses is the series tabulated (WallMobility.hpp): within 1e-10 of it
+    // from the lubrication switch to the reflection formula's range.
+    double worst = 0;
+    for (int k = 0; k <= 1000; ++k) {
+        const double gap = 1e-3 * std::pow(1e7, (k + 0.37) / 1001.0);
+        worst = std::max(worst, std::fabs(wallFactorNormal(1 + gap) / brennerNormalSeries(1 + gap) - 1));
+    }
+    std::printf("normal factor: table against series, worst relative difference %.2e\n", worst);
+    EXPECT_LT(worst, 1e-10);
+    // beyond it the reflection formula, equal to the series to its round-off (lambda - 1 = 1e-4: 1e-12)
+    EXPECT_NEAR(wallFactorNormal(1 + 1.0001e4) / brennerNormalSeries(1 + 1.0001e4), 1, 1e-11);
     EXPECT_GT(wallFactorNormal(1 + 1e-6), 9.9e5);     // diverges as a/delta
     // Parallel: Faxen's series to Goldman, Cox & Brenner's limit, continuous at the crossing.
     const double sw = 0.034382;

@@ -13,6 +13,15 @@
       fluid's response), deanFoam to T, then the table of `summary` and WORK/dense_spiral.png.
       --wall-correction (oneWay only): wallCorrection faxenBrenner in oneWayCoeffs (the walls'
       hindered mobility, dem/fluid/WallMobility.hpp), in WORK/oneWayWall-phi<phi>.
+  dense_spiral.py dean CASE WORK
+      The fluid's secondary flow in each run of WORK against CASE's steady flow, per write: its
+      amplitude, the projection sum(u . u0) / sum(u0 . u0) over the cells of (u_r, u_z) on the
+      steady (u0_r, u0_z), and its departure, RMS(u - u0) / RMS(u0) (the frozen runs give 1 and 0).
+  dense_spiral.py sector CASE OUT ANGLE
+      CASE as a periodic sector of ANGLE degrees (at most 2, the shipped one: its packing box is a
+      Cartesian block inside the sector) in OUT: system/ductParameters' sectorAngle and nTheta (the
+      same 13 um along the flow), demProperties' sector, domain and packing box, the mesh and the
+      developed flow. For the sector-angle check of streamwiseAverage (docs/coupling.md).
   dense_spiral.py summary WORK
       The table and the plot of the runs in WORK (directories <mode>-phi<phi>; a control without
       contacts can sit beside them as noContacts-phi<phi>).
@@ -143,6 +152,63 @@ def runs_in(work):
     return found
 
 
+def dean(case, work):
+    st = os.path.join(case, "steady")
+    ts = ff.latest_time(st)
+    C = ff.cell_centres(st, ts)
+    _, _, _, ur0, uz0 = ff.cylindrical(C, ff.read_field(os.path.join(st, ts, "U")))
+    norm = float((ur0 ** 2 + uz0 ** 2).sum())
+    print("%-22s %8s %10s %10s" % ("run", "t (s)", "amplitude", "departure"))
+    for mode, phi, d in runs_in(work):
+        for t in ff.time_dirs(d):
+            if float(t) == 0 or not os.path.exists(os.path.join(d, t, "U")):
+                continue
+            _, _, _, ur, uz = ff.cylindrical(C, ff.read_field(os.path.join(d, t, "U")))
+            amp = float((ur * ur0 + uz * uz0).sum()) / norm
+            dep = math.sqrt(float(((ur - ur0) ** 2 + (uz - uz0) ** 2).sum()) / norm)
+            print("%-22s %8s %10.3f %10.3f" % (os.path.basename(d), t, amp, dep))
+
+
+def sector(case, out, angle):
+    if not 0 < angle <= 2:
+        sys.exit("dense_spiral: sector ANGLE must be in (0, 2] degrees (the packing box is a Cartesian block "
+                 "inside the shipped 2-degree sector)")
+    if os.path.exists(out):
+        shutil.rmtree(out)
+    for d in ("0.orig", "constant", "system"):
+        shutil.copytree(os.path.join(case, d), os.path.join(out, d),
+                        ignore=shutil.ignore_patterns("polyMesh"))
+    dp = os.path.join(out, "system", "ductParameters")
+    P = ff.read_parameters(dp)
+    n = int(round(int(P["nTheta"]) * angle / P["sectorAngle"]))
+    text = set_entry(open(dp).read(), "sectorAngle", "%g" % angle)
+    open(dp, "w").write(set_entry(text, "nTheta", "%d" % n))
+    dem = os.path.join(out, "constant", "demProperties")
+    text = open(dem).read()
+    text = text.replace('#include "../../../tools/', '#include "%s/tools/' % REPO)
+    text, k = re.subn(r"rotational\s*\{\s*sectorAngle\s+[0-9.eE+-]+;", "rotational  { sectorAngle %g;" % angle, text)
+    if k != 1:
+        sys.exit("dense_spiral: no domain.rotational.sectorAngle in " + dem)
+    # the domain's box and the packing box's upper y scaled with the angle (tan: the box ends
+    # 0.04 degrees inside the sector at its inner radius, as the shipped one does)
+    blk = text.index("randomPackingCoeffs")
+    lo = [float(v) for v in re.search(r"\blo\s+\(([^)]*)\)", text[blk:]).group(1).split()]
+    hi_m = re.search(r"\bhi\s+\(([^)]*)\)", text[blk:])
+    hi = [float(v) for v in hi_m.group(1).split()]
+    hi[1] = lo[0] * math.tan(math.radians(angle - 0.04))
+    a0, a1 = blk + hi_m.start(1), blk + hi_m.end(1)
+    text = text[:a0] + "%.6g %.6g %.6g" % tuple(hi) + text[a1:]
+    dom = re.search(r"domain\s*\{[^}]*?hi\s+\(([^)]*)\)", text)
+    dhi = dom.group(1).split()
+    dhi[1] = "%.6g" % (1.01 * (P["R"] + P["width"]) * math.sin(math.radians(angle)))
+    text = text[:dom.start(1)] + " ".join(dhi) + text[dom.end(1):]
+    open(dem, "w").write(text)
+    subprocess.run(["blockMesh", "-case", out], check=True, env=ff.FOAM_ENV, stdout=subprocess.DEVNULL)
+    develop(out)
+    print("dense_spiral: %s is a %g-degree sector (%d cells along the flow), packing box y to %.4g m"
+          % (out, angle, n, hi[1]))
+
+
 def summary(work):
     runs = runs_in(work)
     if not runs:
@@ -207,7 +273,7 @@ def plot(series, P, out):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("command", choices=["develop", "study", "summary"])
+    ap.add_argument("command", choices=["develop", "study", "summary", "dean", "sector"])
     ap.add_argument("dirs", nargs="+")
     ap.add_argument("--phi", default="0.005,0.05,0.1,0.15")
     ap.add_argument("--modes", default="oneWay")
@@ -220,6 +286,10 @@ def main():
         develop(os.path.abspath(a.dirs[0]))
     elif a.command == "summary":
         summary(a.dirs[0])
+    elif a.command == "dean":
+        dean(os.path.abspath(a.dirs[0]), a.dirs[1])
+    elif a.command == "sector":
+        sector(os.path.abspath(a.dirs[0]), os.path.abspath(a.dirs[1]), float(a.dirs[2]))
     else:
         case, work = (os.path.abspath(d) for d in a.dirs[:2])
         if not os.path.exists(os.path.join(case, "0", "uniform", "drivingForce")):

@@ -5,7 +5,7 @@
 // Why: a cell migrating across a microchannel is never far from a wall. The inertial-lift data
 // (InertialLift.hpp, tools/liftDns) are forces on a sphere held at a position; how fast it then
 // migrates is that force over the resistance to lateral motion, and near a wall that resistance
-// is higher than Stokes': by 20 % parallel and 48 % normal to the wall with the centre 3.35 radii
+// is higher than Stokes': by 20 % parallel and 49 % normal to the wall with the centre 3.35 radii
 // away (item 9's beads at the long faces' equilibria, 12.3 um from the top wall). The factors
 // lambda below multiply the Stokes drag of the slip u - v (the undisturbed flow at the centre
 // still carries the sphere, so a force-free sphere keeps following it: the wall changes only the
@@ -34,9 +34,20 @@
 //    within 1.7 % for a/l <= 0.3: tests/unit/testWallMobility.cpp). Corner interactions beyond
 //    that are not modelled.
 // Not included: the wall's effect on the sphere's rotation and the coupling of rotation and
-// translation near a wall (higher order in k for the force), the wall-induced slowing
-// of a force-free sphere in shear (Goldman, Cox & Brenner 1967b: 1 - 5/16 k^3 + ..., 0.8 % at
-// h = 3.35 a), and inertia (valid for wall Reynolds numbers rho |u - v| h / mu << 1).
+// translation (higher order in k far from the wall; near contact the free rotation changes the
+// parallel factor's logarithmic coefficient), the wall-induced slowing of a force-free sphere in
+// shear (Goldman, Cox & Brenner 1967b: 1 - 5/16 k^3 + ..., 0.8 % at h = 3.35 a), the same for a
+// flow with a component towards the wall, which near contact does not carry the sphere at u
+// (Goren & O'Neill 1971; here the undisturbed u carries it and only the slip is resisted), and
+// inertia (valid for wall Reynolds numbers rho |u - v| h / mu << 1).
+//
+// Contact: the lubrication factors diverge as the gap delta -> 0, and a sphere put back at d/2
+// after a wall hit (AnalyticTracking.cpp) or overlapping a wall in a contact would get whatever
+// the round-off left. The factors are therefore taken at a gap of at least minimumGap = 0.01 a
+// (normal factor 102, parallel 3.4): below it continuum lubrication ends on real surfaces, whose
+// roughness is of that size (37 nm for a 7.32 um bead). It is a stated cut-off, not a fitted
+// constant: item 9's runs never reach it (no wall hits), and the dense frozen runs with the
+// correction keep every gap above 0.99 a (docs/coupling.md).
 #include "dem/core/Types.hpp"
 
 #include <algorithm>
@@ -120,11 +131,11 @@ inline double wallFactorParallel(double hOverA) {
 // The resistance factors of a sphere of diameter d in a rectangular section, in the section's
 // own axes: s across the width W (walls at s = +-W/2), t across the height H (walls at t = +-H/2),
 // and the stream direction. Linear superposition over the four walls (above). Returned as
-// (lambda_s, lambda_stream, lambda_t). A centre closer than d/2 (1 + 1e-9) to a wall is taken at
-// that distance: the tracking puts such particles back at d/2 (AnalyticTracking.cpp).
+// (lambda_s, lambda_stream, lambda_t). A gap below minimumGap (above) is taken at minimumGap.
+constexpr double minimumGap = 0.01;  // delta / a
 inline Vec3 ductWallFactors(double d, double W, double H, double s, double t) {
     const double a = 0.5 * d;
-    auto hOverA = [a](double h) { return std::max(h / a, 1 + 1e-6); };
+    auto hOverA = [a](double h) { return std::max(h / a, 1 + minimumGap); };
     const double sLo = hOverA(0.5 * W + s), sHi = hOverA(0.5 * W - s);
     const double tLo = hOverA(0.5 * H + t), tHi = hOverA(0.5 * H - t);
     const double parS = wallFactorParallel(sLo) + wallFactorParallel(sHi) - 2;  // side walls, motion along them

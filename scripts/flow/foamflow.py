@@ -69,13 +69,22 @@ def latest_time(case):
 
 
 def read_field(path):
-    """internalField of an ascii volScalarField/volVectorField file, as a numpy
-    array (n,) or (n, 3)."""
-    s = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<(scalar|vector)>\s*(\d+)\s*\(", s)
+    """internalField of a volScalarField/volVectorField file, ascii or binary (the header's
+    format; double precision, as this project's OpenFOAM is built), as a numpy array (n,) or
+    (n, 3)."""
+    raw = open(path, "rb").read()
+    m = re.search(rb"internalField\s+nonuniform\s+List<(scalar|vector)>\s*(\d+)\s*\(", raw)
     if not m:
-        raise RuntimeError("%s: no nonuniform internalField (run long enough, ascii format)" % path)
-    kind, n = m.group(1), int(m.group(2))
+        raise RuntimeError("%s: no nonuniform internalField (run long enough)" % path)
+    kind, n = m.group(1).decode(), int(m.group(2))
+    if re.search(rb"\bformat\s+binary\s*;", raw[: m.start()]):
+        k = 1 if kind == "scalar" else 3
+        vals = np.frombuffer(raw[m.end(): m.end() + 8 * k * n], dtype="<f8")
+        if vals.size != k * n or raw[m.end() + 8 * k * n: m.end() + 8 * k * n + 1] != b")":
+            raise RuntimeError("%s: binary internalField of %d %ss is truncated" % (path, n, kind))
+        return vals.copy() if k == 1 else vals.reshape(n, 3).copy()
+    s = raw.decode()
+    m = re.search(r"internalField\s+nonuniform\s+List<(scalar|vector)>\s*(\d+)\s*\(", s)
     body = s[m.end():]
     if kind == "scalar":
         vals = np.array(body.split(None, n)[:n], dtype=float)

@@ -14,9 +14,11 @@ using namespace dem::fluid;
 TEST(WallMobility, NormalAgainstBrennersTable) {
     // Brenner (1961), Chem. Eng. Sci. 16:242, Table 1: the correction for a sphere moving towards
     // a plane wall at h/a = cosh(alpha), printed to five significant figures (tolerance: half a
-    // unit in the last printed digit, 5e-5 relative at most). The table's alpha = 3 entry could
-    // not be checked here (no copy of the paper); at that h/a = 10.07 the reflection expansion
-    // below checks the series instead.
+    // unit in the last printed digit, 5e-5 relative at most). Provenance: no copy of the paper
+    // was at hand here; the values are the table's as recalled, and they are kept because the
+    // series (an independent evaluation of the same formula) reproduces all five to the printed
+    // digits. The recalled alpha = 3 entry (1.1255) did not agree (series 1.12525) and is left
+    // out; at that h/a = 10.07 the reflection expansion below checks the series instead.
     const double alpha[] = {0.5, 1.0, 1.5, 2.0, 2.5};
     const double table[] = {9.2518, 3.0361, 1.8375, 1.4129, 1.2220};
     for (int k = 0; k < 5; ++k) {
@@ -29,10 +31,10 @@ TEST(WallMobility, NormalAgainstBrennersTable) {
 
 TEST(WallMobility, FarFieldAndLubricationLimits) {
     // Far from the wall both factors tend to Lorentz's (1907) first reflections, 1 + 9/8 a/h
-    // normal and 1 + 9/16 a/h parallel; the next terms are O((a/h)^2) normal ((9/8)^2 = 1.27 of
-    // it) and O((a/h)^3) parallel, so at h = 100 a the tolerances are 2e-4 and 2e-6.
+    // normal and 1 + 9/16 a/h parallel; the next terms are (9/8)^2 (a/h)^2 = 1.3e-4 normal and
+    // (9/16)^2 (a/h)^2 = 3.2e-5 parallel at h = 100 a, so the tolerances are 2e-4 and 5e-5.
     EXPECT_NEAR(wallFactorNormal(100), 1 + 9.0 / 800, 2e-4);
-    EXPECT_NEAR(wallFactorParallel(100), 1 + 9.0 / 1600, 5e-5);  // next: (9/16)^2 (a/h)^2 = 3.2e-5
+    EXPECT_NEAR(wallFactorParallel(100), 1 + 9.0 / 1600, 5e-5);
     // The method of reflections for the normal motion to third order, 1 / (1 - 9/8 k + 1/2 k^3)
     // (Lorentz 1907; Faxen; Happel & Brenner 1965, Ch. 7): its error is O(k^4), 1e-4 at k = 0.1.
     const double k = 1 / std::cosh(3.0);
@@ -44,6 +46,9 @@ TEST(WallMobility, FarFieldAndLubricationLimits) {
     const double series = brennerNormalSeries(1 + 1e-3), limit = 1e3 + 0.2 * std::log(1e3) + 0.971;
     std::printf("normal at delta/a = 1e-3: series %.6f, lubrication %.6f\n", series, limit);
     EXPECT_NEAR(series / limit, 1.0, 1e-5);
+    // and the limit's constant itself: series - a/delta - (1/5) ln(a/delta) at delta = 1e-3 a is
+    // Cox & Brenner's 0.971 to the neglected O(delta/a ln(a/delta)) = 7e-3 (measured 0.97178).
+    EXPECT_NEAR(series - 1e3 - 0.2 * std::log(1e3), 0.971, 2e-3);
     EXPECT_NEAR(wallFactorNormal(1 + 0.5e-3), 2e3 + 0.2 * std::log(2e3) + 0.971, 1e-6);  // the limit below 1e-3
     // The factor the code uses is the series tabulated (WallMobility.hpp): within 1e-10 of it
     // from the lubrication switch to the reflection formula's range.
@@ -118,10 +123,17 @@ TEST(WallMobility, DuctFactorsTakeEachWallInItsDirection) {
     EXPECT_NEAR(p[2], 1 + (wallFactorNormal(12.25e-6 / a) - 1) + (wallFactorNormal(37.75e-6 / a) - 1) +
                           (wallFactorParallel(25.3e-6 / a) - 1) + (wallFactorParallel(74.7e-6 / a) - 1),
                 1e-12);
-    // A centre closer than a radius (after a wall hit) is taken at contact: finite, large.
-    const Vec3 w = ductWallFactors(d, 100e-6, 50e-6, 0, 25e-6 - a);
-    EXPECT_TRUE(std::isfinite(w[2]));
-    EXPECT_GT(w[2], 1e5);
+    // At contact, or overlapping the wall, the factors are those at minimumGap = 0.01 a (the
+    // stated cut-off of WallMobility.hpp): finite, and the same however deep the overlap.
+    for (double overlap : {0.0, 0.1, 0.5}) {  // centre (1 - overlap) a below the ceiling
+        const double t = 25e-6 - (1 - overlap) * a;
+        const Vec3 w = ductWallFactors(d, 100e-6, 50e-6, 0, t);
+        const double expected = 1 + 2 * (pS - 1) + (wallFactorNormal(1 + minimumGap) - 1) +
+                                (wallFactorNormal((25e-6 + t) / a) - 1);  // the ceiling at the cut, the floor as it is
+        EXPECT_TRUE(std::isfinite(w[2]));
+        EXPECT_NEAR(w[2], expected, 1e-9 * expected) << overlap;
+    }
+    EXPECT_NEAR(wallFactorNormal(1 + minimumGap), 101.896, 1e-3);  // the series at 0.01 a (the lubrication limit: 101.892)
 }
 
 TEST(DragIntegrator, PerComponentRelaxationTimes) {
@@ -143,7 +155,11 @@ TEST(DragIntegrator, PerComponentRelaxationTimes) {
 }
 
 TEST(WallMobility, FarFromEveryWall) {
-    // A sphere 1e6 radii from the wall: no overflow in Brenner's series, and no correction left.
+    // A sphere 1e6 radii from the wall: no overflow in Brenner's series itself (its loop stops
+    // before sinh would), equal to the reflections the code uses there, and no correction left.
+    const double series = brennerNormalSeries(1e6), k = 1e-6;
+    EXPECT_TRUE(std::isfinite(series));
+    EXPECT_NEAR((series - 1) / (1 / (1 - 9.0 / 8 * k + 0.5 * k * k * k) - 1), 1, 1e-3);  // its round-off: 1e-10 / 1.1e-6
     EXPECT_NEAR(wallFactorNormal(1e6), 1, 2e-6);
     EXPECT_NEAR(wallFactorParallel(1e6), 1, 1e-6);
     const Vec3 l = ductWallFactors(1e-9, 1e-3, 1e-3, 0, 0);

@@ -75,12 +75,14 @@ TEST(AnalyticTracking, WallCorrectionSettlingTime) {
     // With wallCorrection the settling speed across the height is v_s / lambda_t(z) (Brenner 1961
     // normal to the floor and the ceiling, Faxen 1923 parallel to the side walls: WallMobility.hpp,
     // whose factors tests/unit/testWallMobility.cpp checks against published values). The time
-    // to fall from z = 0 to z = -15 um (2 um gap left, h/a = 4) is then the quadrature
-    // T = int lambda_t(z) dz / v_s (Simpson, 2000 intervals); the tracking's is read where the
-    // path crosses -15 um. Tolerance 1e-3: the SN correction at Re_p = 7e-5 (1.5e-4 of the drag)
-    // and lambda frozen over a step of 1.4 nm (1e-6). Without the correction T = 15 um / v_s.
+    // to fall from z = 0 to z = -15 um (centre 10 um, h/a = 4, from the floor) is then the
+    // quadrature T = int lambda_t(z) dz / v_s (Simpson, 2000 intervals); the tracking's is read
+    // where the path crosses -15 um. Tolerance 1e-3: the SN correction at Re_p = 7e-5 (1.5e-4 of
+    // the drag) and lambda frozen over a step of 1.4 nm (1e-6). Without the correction
+    // T = 15 um / v_s. Run in two placements: flow +y, width x, height z (the section frame is
+    // the identity), and flow +z, width y, height x (a cyclic permutation, whose frame matrix is
+    // not its own transpose: a Q for Q^T slip in AnalyticTracking.cpp would show).
     const AnalyticDuctFlow flow(duct(0));
-    const DuctPlacement where{Vec3::Zero(), 1, 0};  // flow +y, width x (100 um), height z (50 um)
     const double d = 5e-6, tau = stokesRelaxationTime(2000, d, 1e-3), vs = tau * 0.5 * 9.81, zEnd = -15e-6;
     double quad = 0;
     const int n = 2000;
@@ -89,26 +91,31 @@ TEST(AnalyticTracking, WallCorrectionSettlingTime) {
         quad += w * ductWallFactors(d, 100e-6, 50e-6, 0, z)[2];
     }
     quad *= std::fabs(zEnd) / n / 3 / vs;
-    for (bool corrected : {false, true}) {
-        FluidForceOptions o;
-        o.gravity = Vec3(0, 0, -9.81);
-        o.wallCorrection = corrected;
-        TrackedParticle p{Vec3::Zero(), Vec3::Zero(), d, 2000};
-        p.v = sampleDuctFlow(flow, where, p.x).u;
-        const double dt = 1e-4;
-        double t = 0, zPrev = 0;
-        while (p.x.z() > zEnd) {
-            zPrev = p.x.z();
-            trackStep(p, flow, where, o, dt);
-            t += dt;
-            ASSERT_LT(t, 10.0);
+    struct Placed { DuctPlacement where; int height, stream; };
+    for (const Placed& pl : {Placed{DuctPlacement{Vec3::Zero(), 1, 0}, 2, 1}, Placed{DuctPlacement{Vec3::Zero(), 2, 1}, 0, 2}}) {
+        for (bool corrected : {false, true}) {
+            FluidForceOptions o;
+            o.gravity = -9.81 * Vec3::Unit(pl.height);
+            o.wallCorrection = corrected;
+            TrackedParticle p{Vec3::Zero(), Vec3::Zero(), d, 2000};
+            p.v = sampleDuctFlow(flow, pl.where, p.x).u;
+            const double dt = 1e-4;
+            double t = 0, zPrev = 0;
+            while (p.x[pl.height] > zEnd) {
+                zPrev = p.x[pl.height];
+                trackStep(p, flow, pl.where, o, dt);
+                t += dt;
+                ASSERT_LT(t, 10.0);
+            }
+            const double tCross = t - dt * (zEnd - p.x[pl.height]) / (zPrev - p.x[pl.height]);
+            const double expected = corrected ? quad : std::fabs(zEnd) / vs;
+            std::printf("flow along axis %d, wallCorrection %s: settling time %.6f s, expected %.6f s\n", pl.stream,
+                        corrected ? "on" : "off", tCross, expected);
+            EXPECT_NEAR(tCross / expected, 1, 1e-3);
+            // still carried with the flow, and not pushed across the width
+            EXPECT_NEAR(p.v[pl.stream], flow.axial(0, p.x[pl.height]), 1e-3 * flow.axial(0, 0));
+            EXPECT_NEAR(p.x[3 - pl.stream - pl.height], 0, 1e-12);
         }
-        const double tCross = t - dt * (zEnd - p.x.z()) / (zPrev - p.x.z());
-        const double expected = corrected ? quad : std::fabs(zEnd) / vs;
-        std::printf("wallCorrection %s: settling time %.6f s, expected %.6f s\n", corrected ? "on" : "off", tCross,
-                    expected);
-        EXPECT_NEAR(tCross / expected, 1, 1e-3);
-        EXPECT_NEAR(p.v.y(), flow.axial(0, p.x.z()), 1e-3 * flow.axial(0, 0));  // still carried with the flow
     }
     EXPECT_GT(quad * vs / 15e-6, 1.3);  // the walls slow it by more than 30 % on this path
 }

@@ -140,12 +140,20 @@ inline ParticleFluidState stateOf(const ParticleStore& p, const MaterialTable& m
 
 // One sub-step of the fluid forces for particles [0, n). With moveParticles false (a fixed bed)
 // positions and velocities stay as they are and only the sums are taken. With positionsDone true
-// (four-way coupling: the contact step has already moved the particles with velocity Verlet)
-// only the velocity relaxes and the position gets the difference between the exponential
-// step's displacement and the straight-line one of the contact step (first-order splitting).
-// With CoupledStepOptions::curved the step starts from x0 (the position before that straight
-// v dt) in x0's cylindrical frame, the sample and the sums turned there first and to the end
-// point after. Adds weight * (per-step values) to sums.
+// (contacts: the contact step has already moved the particles with velocity Verlet, kick
+// dt/2 F(t), drift v(t+dt/2) dt, kick dt/2 F(t+dt)) the step is redone as kick - exponential
+// drift - kick: from the start x0 = x - v(t+dt/2) dt with v(t+dt/2) = v - dt/2 F(t+dt)/m, the
+// exponential step (drag and the fluid forces) over dt, then the second contact kick
+// dt/2 F(t+dt)/m (p.force holds F(t+dt) after the contact step). Why: until 2026-12-22 the step
+// started from x - v dt with the full kick in v, which took the second half-kick's dt^2/2 F/m
+// off the position and gave a steady contact force the drift F/m (tau - dt/2) instead of
+// F/m tau: 0.60 of it in foamCases/denseSpiral (tau 3.1e-6 s, dt 2.5e-6 s), reversed for
+// tau < dt/2 (a spring then pushed apart instead of together; the walls' hindered mobility
+// made tau / lambda that small near walls). The split here gives the exact drift F tau / m for
+// a frozen force, and velocity Verlet itself without drag (tests/unit/testCoupledStep.cpp).
+// With CoupledStepOptions::curved the step starts from x0 in x0's cylindrical frame, the sample
+// and the sums turned there first and to the end point after. Adds weight * (per-step values)
+// to sums.
 inline void fluidSubStep(ParticleStore& p, const MaterialTable& mats, FluidSampleArrays& s,
                          const CoupledStepOptions& o, double dt, bool moveParticles, bool positionsDone,
                          ExchangeSums& sums, double weight) {
@@ -154,8 +162,10 @@ inline void fluidSubStep(ParticleStore& p, const MaterialTable& mats, FluidSampl
     const int n = p.nLocal();
     for (int i = 0; i < n; ++i) {
         // Where this sub-step's fluid step starts: after the contact step (positionsDone) the
-        // position it had before that step's straight v dt.
-        const Vec3 x0 = positionsDone ? Vec3(p.position[i] - p.velocity[i] * dt) : p.position[i];
+        // position it had before that step's drift, and the velocity of that drift (above).
+        const Vec3 kick = positionsDone ? Vec3(0.5 * dt * p.invMass[i] * p.force[i]) : Vec3::Zero();
+        const Vec3 vStart = p.velocity[i] - kick;
+        const Vec3 x0 = positionsDone ? Vec3(p.position[i] - vStart * dt) : p.position[i];
         Vec3 eR = Vec3::Zero(), eTh = Vec3::Zero();
         double r0 = 0, endAngle = 0;
         Mat3 endTurn = Mat3::Identity();
@@ -205,30 +215,23 @@ inline void fluidSubStep(ParticleStore& p, const MaterialTable& mats, FluidSampl
                 const Vec3 lambda = ductWallFactors(st.d, o.wallWidth, o.wallHeight, r0 - o.wallRadius, x0.z() - o.wallZ);
                 tauLocal = Vec3(tau / lambda[0], tau / lambda[1], tau / lambda[2]);
             }
-            const DragStepResult r = cylindricalDragStep(eR, eTh, r0, p.velocity[i], st.u, a, tauLocal, dt);
+            const DragStepResult r = cylindricalDragStep(eR, eTh, r0, vStart, st.u, a, tauLocal, dt);
             Vec3 eR1, eTh1;
             const Vec3 x1 = arcPosition(o.axisPoint, x0, r0, r0 + r.x[0], r.x[1], (x0 - o.axisPoint).z() + r.x[2], eR1, eTh1);
             vBar = (r.x[0] * eR + r.x[1] * eTh + r.x[2] * Vec3::UnitZ()) / dt;  // in the frame of u
             p.position[i] = x1;
-            p.velocity[i] = r.v[0] * eR1 + r.v[1] * eTh1 + r.v[2] * Vec3::UnitZ();
+            // the second half-kick of the contact force (Cartesian, taken over the step's short arc)
+            p.velocity[i] = r.v[0] * eR1 + r.v[1] * eTh1 + r.v[2] * Vec3::UnitZ() + kick;
             // The turn arcPosition made (eR to eR1), for the sample and the sums below.
             const double cs = eR.dot(eR1), sn = eR.x() * eR1.y() - eR.y() * eR1.x();
             endTurn << cs, -sn, 0, sn, cs, 0, 0, 0, 1;
             endAngle = r.x[1] / (0.5 * (r0 + r0 + r.x[0]));
         } else if (moveParticles) {
             const Vec3 a = (fp + fb + fl) / m + o.gravity;
-            const DragStepResult r =
-                exponentialDragStep(p.position[i], p.velocity[i], st.u, a, relaxationTime(m, beta), dt);
-            const Vec3 dx = r.x - p.position[i];
-            if (positionsDone) {
-                // The contact step moved x by v dt already (velocity Verlet with the contact
-                // force); add the rest of the exponential step's displacement.
-                p.position[i] += dx - p.velocity[i] * dt;
-            } else {
-                p.position[i] = r.x;
-            }
-            vBar = dx / dt;
-            p.velocity[i] = r.v;
+            const DragStepResult r = exponentialDragStep(x0, vStart, st.u, a, relaxationTime(m, beta), dt);
+            vBar = (r.x - x0) / dt;
+            p.position[i] = r.x;
+            p.velocity[i] = r.v + kick;
         }
         sums.beta[i] += weight * beta;
         for (int k = 0; k < 3; ++k) {

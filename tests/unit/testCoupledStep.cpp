@@ -91,6 +91,72 @@ TEST(CoupledStep, FourWaySplitMatchesExponentialStep) {
 
 namespace {
 
+// The contact step of ParticleCoupling (velocity Verlet: kick, drift, force at the new
+// position, kick) and then the fluid sub-step with positionsDone, as deanFoam runs them.
+template <class Force>
+void contactThenFluid(Scene& c, double dt, Force force) {
+    const double im = c.p.invMass[0];
+    c.p.velocity[0] += 0.5 * dt * im * c.p.force[0];
+    c.p.position[0] += c.p.velocity[0] * dt;
+    c.p.force[0] = force(c.p.position[0]);
+    c.p.velocity[0] += 0.5 * dt * im * c.p.force[0];
+    c.sums.reset(1);
+    fluidSubStep(c.p, c.m, c.s, c.o, dt, true, true, c.sums, 1.0);
+}
+
+}  // namespace
+
+TEST(CoupledStep, ContactForceDriftAndSpringAtAnyStep) {
+    // A steady contact force F in a fluid at rest drifts the particle at F tau / m (tau = m/beta,
+    // Stokes: the drag law sees the velocity after the contact kick, F dt / m, up to 100 times
+    // the drift at dt/tau = 100, i.e. Re_p 3e-4 here, where Schiller-Naumann's 0.15 Re^0.687 is
+    // 6e-4 of the drag; measured 0.2 % low at dt/tau = 5 and 100; tolerance 3e-3).
+    // The split of CoupledStep.hpp gives that at every dt / tau; the one before 2026-12-22 gave
+    // F/m (tau - dt/2): 0.6 of it at dt/tau = 0.8, the wrong sign beyond dt/tau = 2.
+    for (double h : {0.8, 5.0, 100.0}) {
+        Scene c;
+        c.s.u = {0, 0, 0};
+        c.s.gradP = {0, 0, 0};
+        c.o.gravity = Vec3::Zero();
+        c.p.velocity[0] = Vec3::Zero();
+        const double m = c.p.mass(0), tau = m / stokesCoefficient(1e-3, 12e-6), dt = h * tau;
+        const Vec3 F(2e-14, 0, -1e-14);  // N: drift 1.8e-7 m/s
+        c.p.force[0] = F;
+        const Vec3 x0 = c.p.position[0];
+        const int n = 400;
+        for (int k = 0; k < n; ++k) contactThenFluid(c, dt, [&](const Vec3&) { return F; });
+        // the last kick sits in v (it relaxes in the next step): the drift from the positions
+        const Vec3 drift = (c.p.position[0] - x0) / (n * dt), exact = F * tau / m;
+        std::printf("dt/tau %g: contact drift %.6e m/s, F tau/m %.6e m/s\n", h, drift.x(), exact.x());
+        // + the start-up, the drift missing while v builds up over tau: tau / (n dt) of it
+        EXPECT_LT((drift - exact).norm(), (3e-3 + 1.0 / (n * h)) * exact.norm()) << h;
+    }
+    // A spring k to x_c, overdamped, as stiff as the contact guard allows (omega dt = 0.1 with
+    // omega^2 = k/m) at dt/tau = 20: x relaxes as x_c + (x(0) - x_c) exp(-k t / beta). The split
+    // evaluates the force where velocity Verlet's drift put the particle, F dt^2/m further on
+    // than the relaxed motion, which slows the relaxation by about (omega dt)^2 = 1 %: 2 %
+    // after one relaxation time. The split before 2026-12-22 drove it away from x_c.
+    {
+        Scene c;
+        c.s.u = {0, 0, 0};
+        c.s.gradP = {0, 0, 0};
+        c.o.gravity = Vec3::Zero();
+        c.p.velocity[0] = Vec3::Zero();
+        const double m = c.p.mass(0), beta = stokesCoefficient(1e-3, 12e-6), tau = m / beta, dt = 20 * tau;
+        const double k = m * std::pow(0.1 / dt, 2);
+        const Vec3 xc = c.p.position[0] + Vec3(1e-6, 0, 0);
+        auto spring = [&](const Vec3& x) { return Vec3(-k * (x - xc)); };
+        c.p.force[0] = spring(c.p.position[0]);
+        const int n = static_cast<int>(std::lround(beta / k / dt));  // t = one relaxation time beta / k
+        for (int s = 0; s < n; ++s) contactThenFluid(c, dt, spring);
+        const double gap = (c.p.position[0] - xc).x(), exact = -1e-6 * std::exp(-k * n * dt / beta);
+        std::printf("overdamped spring after %d steps (beta/k): gap %.6e m, exact %.6e m\n", n, gap, exact);
+        EXPECT_NEAR(gap, exact, 0.02 * std::fabs(exact));
+    }
+}
+
+namespace {
+
 // A neutrally buoyant 12 um cell at radius r0 in a purely azimuthal flow u = U e_theta, whose
 // pressure gradient is the centripetal one, grad p / rho = U^2 / r e_r (kinematic): the exact
 // motion is a circle of radius r0 at speed U.

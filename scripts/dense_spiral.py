@@ -196,12 +196,16 @@ def sector(case, out, angle):
     hi_m = re.search(r"\bhi\s+\(([^)]*)\)", text[blk:])
     hi = [float(v) for v in hi_m.group(1).split()]
     hi[1] = lo[0] * math.tan(math.radians(angle - 0.04))
+    if hi[1] < lo[1] + 2 * 7.32e-6:
+        sys.exit("dense_spiral: a %g-degree sector leaves no room for the packing box" % angle)
     a0, a1 = blk + hi_m.start(1), blk + hi_m.end(1)
     text = text[:a0] + "%.6g %.6g %.6g" % tuple(hi) + text[a1:]
     dom = re.search(r"domain\s*\{[^}]*?hi\s+\(([^)]*)\)", text)
     dhi = dom.group(1).split()
     dhi[1] = "%.6g" % (1.01 * (P["R"] + P["width"]) * math.sin(math.radians(angle)))
     text = text[:dom.start(1)] + " ".join(dhi) + text[dom.end(1):]
+    text = ("// dense_spiral.py sector: this case is %s as a %g-degree sector; the comments below are the\n"
+            "// original's (its box, angles and lengths are for the 2-degree sector)\n" % (case, angle)) + text
     open(dem, "w").write(text)
     subprocess.run(["blockMesh", "-case", out], check=True, env=ff.FOAM_ENV, stdout=subprocess.DEVNULL)
     develop(out)
@@ -299,7 +303,8 @@ def main():
                 run = os.path.join(work, "%s%s-phi%g" % (mode, "Wall" if a.wall_correction else "", phi))
                 prepare(case, run, mode, phi, a.end, a.wall_correction)
                 wall = run_case(run)
-                print("dense_spiral: %s phi %g to t = %g s in %.0f s" % (mode, phi, a.end, wall))
+                print("dense_spiral: %s%s phi %g to t = %g s in %.0f s"
+                      % (mode, " (wallCorrection faxenBrenner)" if a.wall_correction else "", phi, a.end, wall))
         summary(work)
 
 

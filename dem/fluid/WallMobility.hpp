@@ -46,8 +46,8 @@
 // the round-off left. The factors are therefore taken at a gap of at least minimumGap = 0.01 a
 // (normal factor 102, parallel 3.4): below it continuum lubrication ends on real surfaces, whose
 // roughness is of that size (37 nm for a 7.32 um bead). It is a stated cut-off, not a fitted
-// constant: item 9's runs never reach it (no wall hits), and the dense frozen runs with the
-// correction keep every gap above 0.99 a (docs/coupling.md).
+// constant: item 9's runs never reach it (no wall hits); the dense frozen runs with contacts
+// do (cells pressed against the walls by their neighbours, docs/coupling.md).
 #include "dem/core/Types.hpp"
 
 #include <algorithm>

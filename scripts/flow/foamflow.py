@@ -78,6 +78,10 @@ def read_field(path):
         raise RuntimeError("%s: no nonuniform internalField (run long enough)" % path)
     kind, n = m.group(1).decode(), int(m.group(2))
     if re.search(rb"\bformat\s+binary\s*;", raw[: m.start()]):
+        arch = re.search(rb'\barch\s+"([^"]*)"', raw[: m.start()])
+        if arch and (b"LSB" not in arch.group(1) or b"scalar=64" not in arch.group(1)):
+            raise RuntimeError("%s: binary field with arch %s: only little-endian doubles (LSB, scalar=64) are read"
+                               % (path, arch.group(1).decode()))
         k = 1 if kind == "scalar" else 3
         vals = np.frombuffer(raw[m.end(): m.end() + 8 * k * n], dtype="<f8")
         if vals.size != k * n or raw[m.end() + 8 * k * n: m.end() + 8 * k * n + 1] != b")":

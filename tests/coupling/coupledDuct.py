@@ -233,6 +233,15 @@ def bad_input(work):
          ["wallCorrection 'brenner' is not allowed (one of: none, faxenBrenner)", "demProperties"]),
         (lambda s: s.replace(k, "    wallCorrection faxenBrenner;\n" + k, 1),
          ["wallCorrection faxenBrenner is for mode oneWay", "demProperties"]),
+        # in oneWay it needs the section of exactly one curvedDuct wall (coupledDuct's is removed)
+        (lambda s: s.replace(k, "    wallCorrection faxenBrenner;\n" + k, 1)
+                    .replace("mode                fourWay;", "mode                oneWay;")
+                    .replace("fourWayCoeffs", "oneWayCoeffs")
+                    .replace("type        curvedDuct;", "type        plane; point (0 0 0); normal (0 0 1);")
+                    .replace("        centre      (0 0 0);\n        innerRadius $_ri;\n        outerRadius $_ro;\n"
+                             "        zBottom     0;\n        zTop        $_h;\n", ""),
+         ["coupling.oneWayCoeffs.wallCorrection faxenBrenner needs the duct's section",
+          "exactly one walls entry of type curvedDuct (found 0)", "demProperties"]),
         (lambda s: s.replace(k, "    inertialLift coefficientTable;\n    coefficientTableCoeffs { position (0 0.5);"
                                 " fL (0 0.1); reRange (0 100); sizeRatioRange (0 1); aspectRatioRange (1 2);"
                                 " source \"test\"; }\n" + k, 1)

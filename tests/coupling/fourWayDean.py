@@ -14,7 +14,7 @@ here. Asserted:
     below 5 % of the Dean flow's own RMS (4 x Einstein's 1.25 %; measured 2026-12-22: 1.5 %; a
     diagnostic run with alpha = 1 in the fluid, the exchange kept, gave 2-3 % over 0.05 s);
   - the control, the same run with streamwiseAverage off: above 1 x the Dean RMS (measured
-    2.3-2.5 x; with ddtAlpha off 4.0-4.2 x, with ddtAlpha on 7-10 x). This is the failure the
+    2.3-2.5 x, 2.2-2.6 x after the contact split of 2026-12-22; with ddtAlpha off 4.0-4.2 x, with ddtAlpha on 7-10 x). This is the failure the
     averaging removes: each cell's own kernel-sized alpha dip, advected through the shear (wall
     shear 1.5e4 1/s), makes the alpha-weighted continuity drive a displacement flow of order
     shear x kernel x (1 - alpha), which the cell samples;

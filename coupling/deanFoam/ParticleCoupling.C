@@ -372,10 +372,9 @@ ParticleCoupling::ParticleCoupling
         opt_.wallWidth = w.width();
         opt_.wallHeight = w.height();
         opt_.wallZ = w.placement().centre.z();
-        Info<< "deanFoam: wallCorrection faxenBrenner: the walls' resistance to the slip (Brenner 1961"
-            << " normal, Faxen 1923 parallel, four walls superposed) in the section of walls."
-            << w.name.c_str() << ": R " << opt_.wallRadius << " m, " << opt_.wallWidth << " x "
-            << opt_.wallHeight << " m" << nl;
+        Info<< "deanFoam: wallCorrection " << dem::fluid::wallCorrectionDescription()
+            << ", the walls' resistance to the slip, in the section of walls." << w.name.c_str()
+            << ": R " << opt_.wallRadius << " m, " << opt_.wallWidth << " x " << opt_.wallHeight << " m" << nl;
     }
     if (sim_.body.centrifugal.form != dem::Centrifugal::Form::none)
     {

@@ -2,6 +2,7 @@
     DeanDEM: constant/demProperties reader (see DemCase.H and docs/demProperties.md).
 \*---------------------------------------------------------------------------*/
 #include "DemCase.H"
+#include "dem/fluid/WallMobility.hpp"
 
 #include "IFstream.H"
 #include "dictionary.H"
@@ -776,8 +777,7 @@ void readCoupling(Section& top, DemCase& c, dem::Simulation& sim, std::vector<st
        << "; drag " << dem::fluid::dragModelName(f.drag) << ", undisturbed-flow force "
        << (f.undisturbedFlowForce ? "yes" : "no") << ", buoyancy " << (f.buoyancy ? "yes" : "no")
        << ", Saffman-Mei " << (f.saffmanMei ? "yes" : "no") << ", inertial lift " << lift
-       << ", wall correction " << (f.wallCorrection ? "faxenBrenner (Brenner 1961 normal, Faxen 1923 parallel, "
-                                                      "four walls superposed)" : "none");
+       << ", wall correction " << (f.wallCorrection ? dem::fluid::wallCorrectionDescription() : "none");
     summary.push_back(os.str());
 }
 

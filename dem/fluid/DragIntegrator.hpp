@@ -87,6 +87,7 @@ inline DragStepResult cylindricalDragStep(const Vec3& eR, const Vec3& eTh, doubl
     Vec3 al(a.dot(eR), a.dot(eTh), a.dot(Vec3::UnitZ()));
     al[0] += vl[1] * vl[1] / r;  // inertia of the turning path (centrifugal)
     al[1] -= vl[0] * vl[1] / r;  // Coriolis term of d(v_theta)/dt in cylindrical components
+    // equal times (no wall correction): the same arithmetic with one exponential, not three
     if (tauLocal[0] == tauLocal[1] && tauLocal[1] == tauLocal[2])
         return exponentialDragStep(Vec3::Zero(), vl, ul, al, tauLocal[0], dt);
     return exponentialDragStep(Vec3::Zero(), vl, ul, al, tauLocal, dt);

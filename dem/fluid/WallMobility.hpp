@@ -128,6 +128,11 @@ inline double wallFactorParallel(double hOverA) {
     return 1 / (1 - 9.0 / 16.0 * k + k3 / 8 - 45.0 / 256.0 * k3 * k - k3 * k * k / 16);
 }
 
+// What the start-up lines of deanDemRun and deanFoam say of the model (one text for both).
+inline const char* wallCorrectionDescription() {
+    return "faxenBrenner (Brenner 1961 normal, Faxen 1923 parallel, four walls superposed)";
+}
+
 // The resistance factors of a sphere of diameter d in a rectangular section, in the section's
 // own axes: s across the width W (walls at s = +-W/2), t across the height H (walls at t = +-H/2),
 // and the stream direction. Linear superposition over the four walls (above). Returned as
